@@ -39,8 +39,10 @@ class RimCircle:
     edge_points_plane: np.ndarray  # (N, 2) inlier edge points (X, Z) on Y = 0
 
 
-def fit_circle(points: np.ndarray, iterations: int = 5) -> tuple[np.ndarray, float, np.ndarray]:
-    """Robust geometric circle fit: algebraic start, then Gauss-Newton with Tukey weights.
+def fit_circle(points: np.ndarray, iterations: int = 5,
+               precision: np.ndarray | None = None) -> tuple[np.ndarray, float, np.ndarray]:
+    """Robust geometric circle fit: algebraic start, then Gauss-Newton with Tukey weights
+    (times each point's `precision`, its inverse variance up to a factor, where given).
 
     Returns centre (2,), radius and the final weights (0 for outliers).
     """
@@ -57,6 +59,8 @@ def fit_circle(points: np.ndarray, iterations: int = 5) -> tuple[np.ndarray, flo
         scale = 1.4826 * np.median(np.abs(res[weights > 0] - np.median(res[weights > 0]))) + 1e-4
         c = 4.685 * max(scale, 0.02)
         weights = np.where(np.abs(res) < c, (1 - (res / c) ** 2) ** 2, 0.0)
+        if precision is not None:
+            weights = weights * precision
         J = np.column_stack([-diff[:, 0] / dist, -diff[:, 1] / dist, -np.ones_like(dist)])
         Jw = J * weights[:, None]
         step = np.linalg.solve(Jw.T @ J + 1e-12 * np.eye(3), -Jw.T @ res)
@@ -173,9 +177,14 @@ def _refine_circle(grey, camera, centre, radius, polarity, half_window, n_angles
     pts = np.stack([centre[0] + np.cos(angles) * r_edge, centre[1] + np.sin(angles) * r_edge], axis=1)
     if good.sum() < n_angles * 0.3:
         return None
-    fit_centre, fit_radius, weights = fit_circle(pts[good])
+    # a profile's edge is as noisy as its step is faint (the light falls on part of the rim
+    # only): weight each by its squared strength, the inverse of its variance, capped so that a
+    # few glinting profiles cannot carry the circle
+    strength = edges.strength[good]
+    precision = np.minimum((strength / np.median(strength)) ** 2, 4.0)
+    fit_centre, fit_radius, weights = fit_circle(pts[good], precision=precision)
     inlier = np.zeros(n_angles, bool)
-    inlier[np.flatnonzero(good)[weights > 0.05]] = True
+    inlier[np.flatnonzero(good)[weights > 0.05 * precision]] = True
     return fit_centre, fit_radius, inlier, pts, edges, mm_per_px
 
 
