@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from datetime import datetime
 
-from backend.models import Inspection, WheelResult
+from backend.models import Event, Inspection, WheelResult
 
 
 def wheel_verdict(height_mm: float | None, nominal_mm: float, tolerance_mm: float) -> str | None:
@@ -33,6 +33,10 @@ def car_differences(heights: dict[str, float | None]) -> dict:
 
 def iso(value: datetime | None) -> str | None:
     return None if value is None else value.isoformat(timespec="milliseconds") + "Z"
+
+
+def _seconds_between(start: datetime | None, end: datetime | None) -> float | None:
+    return None if start is None or end is None else round((end - start).total_seconds(), 3)
 
 
 def _round(v: float | None, digits: int = 3) -> float | None:
@@ -78,6 +82,9 @@ def inspection_json(insp: Inspection, *, frames: bool = True) -> dict:
         "verdict": insp.verdict,
         "submitted_at": iso(insp.submitted_at),
         "completed_at": iso(insp.completed_at),
+        # cycle: capture at the station to the stored verdict; measuring: the worker's share of it
+        "cycle_time_s": _seconds_between(insp.captured_at, insp.completed_at),
+        "measuring_time_s": _round(insp.duration_s),
         "error": insp.error,
         "summary": insp.summary,
         "wheels": [wheel_json(w) for w in insp.wheels],
@@ -88,3 +95,8 @@ def inspection_json(insp: Inspection, *, frames: bool = True) -> dict:
         doc["frames"] = [{"position": f.position, "index": f.index, "sha256": f.sha256, "size_bytes": f.size_bytes,
                           "media_type": f.media_type, "purged": f.purged_at is not None} for f in insp.frames]
     return doc
+
+
+def event_json(e: Event) -> dict:
+    return {"id": e.id, "kind": e.kind, "inspection_id": e.inspection_id, "payload": e.payload,
+            "at": iso(e.created_at)}

@@ -10,14 +10,14 @@ from pydantic import BaseModel, Field
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
-from backend.api.deps import allow, get_db
+from backend.api.deps import allow, current_principal, get_db
 from backend.audit import audit
 from backend.db import utcnow
 from backend.errors import APIError
 from backend.models import ApiKey, AuditEntry, User
 from backend.principal import Principal
 from backend.results import iso
-from backend.security import ADMIN, MACHINE_ROLES, PEOPLE_ROLES, ROLES, hash_password, new_token, token_sha256, verify_password
+from backend.security import ADMIN, CONFIGURE, MACHINE_ROLES, PEOPLE_ROLES, ROLES, hash_password, new_token, token_sha256, verify_password
 
 router = APIRouter(prefix="/api/v1", tags=["access"])
 
@@ -51,6 +51,11 @@ def login(body: Login, request: Request, db: Annotated[Session, Depends(get_db)]
     audit(db, f"user:{user.username}", "user.login", "user", user.username)
     db.commit()
     return {"token": token, "role": user.role, "expires_at": iso(expires)}
+
+
+@router.get("/auth/me", summary="Who this token is and what it may do")
+def whoami(p: Annotated[Principal, Depends(current_principal)]):
+    return {"name": p.name, "role": p.role, "station_id": p.station_id, "may_configure": p.role in CONFIGURE}
 
 
 def create_user(db: Session, username: str, password: str, role: str, actor: str) -> User:

@@ -144,8 +144,12 @@ def list_inspections(
     from_: Annotated[str | None, Query(alias="from", description="captured at or after (ISO 8601)")] = None,
     to: Annotated[str | None, Query(description="captured before (ISO 8601)")] = None,
     limit: Annotated[int, Query(ge=1, le=500)] = 50, cursor: str | None = None,
+    vin_contains: Annotated[str | None, Query(min_length=3, max_length=32,
+                                              description="part of a VIN, e.g. its last digits")] = None,
 ):
     q = select(Inspection)
+    if vin_contains:
+        q = q.where(Inspection.vin.contains(vin_contains.upper(), autoescape=True))
     for column, value in ((Inspection.vin, vin), (Inspection.model_code, model), (Inspection.station_id, station),
                           (Inspection.status, status), (Inspection.verdict, verdict)):
         if value is not None:
@@ -191,6 +195,7 @@ def annotated_frame(
     _: Annotated[Principal, Depends(allow(READ))], db: Annotated[Session, Depends(get_db)],
     index: Annotated[int | None, Query(ge=0, description="frame index; default the frame the result came from")] = None,
     format: Annotated[str, Query(pattern="^(jpeg|png)$")] = "jpeg",
+    width: Annotated[int | None, Query(ge=64, le=4096, description="scale down to this width (thumbnails)")] = None,
 ):
     from workers.vision.annotate import annotate
 
@@ -207,6 +212,9 @@ def annotated_frame(
         raise APIError(410, "frame_purged", f"frame {position}[{index}] was removed by the retention policy")
     image = decode_image(request.app.state.store.get(frame.sha256))
     canvas = annotate(image, measurement_from_record(frame.result), wheel.nominal_mm)
+    if width is not None and width < canvas.shape[1]:
+        canvas = cv2.resize(canvas, (width, round(canvas.shape[0] * width / canvas.shape[1])),
+                            interpolation=cv2.INTER_AREA)
     ext, media = (".png", "image/png") if format == "png" else (".jpg", "image/jpeg")
     ok, buf = cv2.imencode(ext, canvas)
     return Response(buf.tobytes(), media_type=media)
@@ -217,8 +225,7 @@ def events(_: Annotated[Principal, Depends(allow(READ))], db: Annotated[Session,
            after: Annotated[int, Query(ge=0, description="the last event id seen")] = 0,
            limit: Annotated[int, Query(ge=1, le=500)] = 100):
     from backend.models import Event
-    from backend.results import iso
+    from backend.results import event_json
 
     rows = db.scalars(select(Event).where(Event.id > after).order_by(Event.id).limit(limit))
-    return {"items": [{"id": e.id, "kind": e.kind, "inspection_id": e.inspection_id, "payload": e.payload,
-                       "at": iso(e.created_at)} for e in rows]}
+    return {"items": [event_json(e) for e in rows]}

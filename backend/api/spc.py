@@ -25,7 +25,8 @@ from backend.principal import Principal
 from backend.results import iso
 from backend.security import CONFIGURE, READ
 from backend.spc import (ChartLimits, Subgroups, capability, cusum_chart, estimate_imr, estimate_xbar_r,
-                         estimate_xbar_s, ewma_chart, histogram, imr_chart, type1_study, xbar_r_chart, xbar_s_chart)
+                         estimate_xbar_s, ewma_chart, gage_rr_anova, histogram, imr_chart, type1_study, xbar_r_chart,
+                         xbar_s_chart)
 from backend.spc.rules import RULE_NAMES
 from backend.spc.serialize import chart_json
 from workers.vision.config import POSITIONS
@@ -167,6 +168,18 @@ def _estimate(series: Series, chart: str, subgroup: str | None) -> tuple[ChartLi
         raise APIError(422, "not_enough_data", str(exc), "subgroup" if "group" in str(exc) else None) from None
 
 
+def _limits_in_force(frozen: SpcBaseline | None, estimated: ChartLimits) -> ChartLimits:
+    return ChartLimits(frozen.center, frozen.sigma, frozen.dispersion_center, frozen.points) if frozen else estimated
+
+
+def individuals_capability(db: Session, model: str, position: str, station: str | None, series: Series) -> dict:
+    """Capability of a series as its I-MR chart on the SPC page states it (frozen limits when there are)."""
+    frozen = _active_baseline(db, model, position, station, "imr", None)
+    limits = _limits_in_force(frozen, estimate_imr(series.values))
+    return capability(series.values, series.nominal - series.tolerance, series.nominal + series.tolerance,
+                      limits.sigma, center=limits.center if frozen else None)
+
+
 def baseline_json(b: SpcBaseline | None) -> dict:
     if b is None:
         return {"frozen": False}
@@ -202,7 +215,7 @@ def spc_chart(
     base = _base_chart(chart, subgroup)
     frozen = _active_baseline(db, model, position, station, base, subgroup)
     estimated, groups = _estimate(series, base, subgroup)
-    limits = ChartLimits(frozen.center, frozen.sigma, frozen.dispersion_center, frozen.points) if frozen else estimated
+    limits = _limits_in_force(frozen, estimated)
     times = series.epoch_ms
     if groups is None:
         means, sizes, point_times = series.values, np.ones(len(series.values)), times
@@ -291,8 +304,50 @@ def gauge_study(model: str, position: str, vin: str, reference: float,
                              WheelResult.status == "ok", Inspection.vin == vin)).all()
     if len(rows) < 2:
         raise APIError(404, "no_data", f"vehicle {vin} has fewer than 2 stored heights at {position}", "vin")
-    return {"vin": vin, "model": model, "position": position,
-            **type1_study([r[0] for r in rows], reference, 2 * rows[-1][1])}
+    values = [r[0] for r in rows]
+    return {"vin": vin, "model": model, "position": position, "values": values,
+            **type1_study(values, reference, 2 * rows[-1][1])}
+
+
+# AIAG MSA: a measuring system is acceptable under 10 % GRR, may be under 30 %, is not above
+GRR_LIMITS = ((10.0, "acceptable"), (30.0, "conditionally acceptable"))
+
+
+@router.get("/spc/{model}/{position}/gage-rr", summary="Crossed Gage R&R (ANOVA) over cars measured repeatedly")
+def gage_rr(model: str, position: str, _: Annotated[Principal, Depends(allow(READ))],
+            db: Annotated[Session, Depends(get_db)],
+            by: Annotated[str, Query(pattern="^(station|operator)$", description="the appraisers")] = "station",
+            from_: Annotated[str | None, Query(alias="from", description="measured at or after (ISO 8601)")] = None,
+            to: Annotated[str | None, Query(description="measured before (ISO 8601)")] = None):
+    """Parts are the VINs that every appraiser (station or operator) measured at least twice at this
+    position; each cell uses its first r heights, r the smallest count over the cells, so the study
+    is balanced. Heights outside that design are counted in `left_out`. The verdict follows AIAG:
+    %GRR of the tolerance under 10 % acceptable, up to 30 % conditionally, above not."""
+    _check_series(model, position)
+    appraiser = Inspection.station_id if by == "station" else Inspection.operator
+    q = (select(Inspection.vin, appraiser, WheelResult.arch_height_mm, WheelResult.tolerance_mm)
+         .join(Inspection, Inspection.id == WheelResult.inspection_id)
+         .where(WheelResult.model_code == model, WheelResult.position == position, WheelResult.status == "ok",
+                appraiser.is_not(None)))
+    cells: dict[tuple[str, str], list[float]] = {}
+    tolerance = None
+    for vin, who, height, tol in db.execute(_selection(q, None, *_window(from_, to))):
+        cells.setdefault((vin, who), []).append(height)
+        tolerance = tol
+    appraisers = sorted({who for _, who in cells})
+    parts = sorted({vin for vin, _ in cells
+                    if all(len(cells.get((vin, who), ())) >= 2 for who in appraisers)})
+    if len(appraisers) < 2 or len(parts) < 2:
+        raise APIError(422, "not_enough_data", f"a Gage R&R needs at least 2 cars each measured at least twice by "
+                       f"every one of at least 2 {by}s; found {len(parts)} car(s) and {len(appraisers)} {by}(s)")
+    repeats = min(len(cells[(vin, who)]) for vin in parts for who in appraisers)
+    data = np.array([[cells[(vin, who)][:repeats] for who in appraisers] for vin in parts])
+    study = gage_rr_anova(data, tolerance=2 * tolerance)
+    percent = study["percent_tolerance"]["gage_rr"]
+    verdict = next((name for limit, name in GRR_LIMITS if percent < limit), "not acceptable")
+    return {"model": model, "position": position, "by": by, "part_vins": parts, "appraiser_names": appraisers,
+            "tolerance": 2 * tolerance, "left_out": sum(map(len, cells.values())) - data.size,
+            "verdict": verdict, **study}
 
 
 def _export_rows(db: Session, model: str, position: str, station: str | None, from_: str | None,

@@ -1,0 +1,117 @@
+"""Management overview: Cpk and NOK rate per vehicle model x wheel position, and the line's jobs per
+hour and cycle times, over a time window (default the last 24 hours)."""
+
+from __future__ import annotations
+
+from datetime import datetime, timedelta
+from typing import Annotated
+
+import numpy as np
+from fastapi import APIRouter, Depends, Query
+from sqlalchemy import func, select
+from sqlalchemy.orm import Session
+
+from backend.api.deps import allow, get_db
+from backend.api.spc import _selection, _window, epoch_us, individuals_capability, load_series
+from backend.catalog import current_recipes
+from backend.db import utcnow
+from backend.errors import APIError
+from backend.models import Inspection, WheelResult
+from backend.principal import Principal
+from backend.results import iso
+from backend.security import READ
+from workers.vision.config import POSITIONS
+
+router = APIRouter(prefix="/api/v1", tags=["spc"])
+
+HOUR_US = 3_600_000_000
+
+
+def _cell(db: Session, model: str, position: str, station: str | None, from_, to) -> dict:
+    """One heatmap cell: wheel counts by verdict (one index range scan) and the I-MR capability."""
+    q = select(WheelResult.status, WheelResult.verdict, func.count()).where(
+        WheelResult.model_code == model, WheelResult.position == position)
+    if station:
+        q = q.join(Inspection, Inspection.id == WheelResult.inspection_id)
+    counts = {(status, verdict): n for status, verdict, n in
+              db.execute(_selection(q, station, from_, to).order_by(None).group_by(WheelResult.status,
+                                                                                  WheelResult.verdict))}
+    ok, nok = counts.get(("ok", "OK"), 0), counts.get(("ok", "NOK"), 0)
+    rejected = sum(n for (status, _), n in counts.items() if status != "ok")
+    cell = {"model": model, "position": position, "wheels": ok + nok + rejected, "ok": ok, "nok": nok,
+            "rejected": rejected, "nok_rate": nok / (ok + nok) if ok + nok else None,
+            "cpk": None, "ppk": None, "mean": None}
+    series = load_series(db, model, position, station, from_, to)
+    if len(series.values) >= 2:
+        cap = individuals_capability(db, model, position, station, series)
+        cell.update(cpk=cap["cpk"]["value"], ppk=cap["ppk"]["value"], mean=cap["center"])
+    return cell
+
+
+def _median(values: np.ndarray) -> float | None:
+    """Median of the known values (NaN: not measured yet, or the first car's gap)."""
+    known = values[~np.isnan(values)]
+    return float(np.median(known)) if len(known) else None
+
+
+def _line(db: Session, station: str | None, from_, to) -> tuple[dict, list[dict]]:
+    """Cars by outcome, and per clock hour of capture: cars (= JPH), median cycle time (capture to
+    stored verdict), median measuring time and median gap between consecutive cars."""
+    q = select(epoch_us(Inspection.captured_at), epoch_us(Inspection.completed_at), Inspection.duration_s,
+               Inspection.status, Inspection.verdict).where(Inspection.captured_at >= from_, Inspection.captured_at < to)
+    if station:
+        q = q.where(Inspection.station_id == station)
+    rows = db.execute(q.order_by(Inspection.captured_at, Inspection.id)).all()
+    outcome = {"cars": len(rows), "OK": 0, "NOK": 0, "INCOMPLETE": 0, "failed": 0, "queued": 0}
+    for *_, status, verdict in rows:
+        outcome[verdict if status == "done" else status] += 1
+    done = outcome["OK"] + outcome["NOK"] + outcome["INCOMPLETE"]
+    outcome["nok_rate"] = outcome["NOK"] / done if done else None
+    if not rows:
+        return {**outcome, "jph": None, "cycle_s_median": None}, []
+    captured = np.array([r[0] for r in rows], dtype=np.int64)
+    completed = np.array([r[1] if r[1] is not None else -1 for r in rows], dtype=np.int64)
+    measuring = np.array([r[2] if r[2] is not None else np.nan for r in rows], dtype=float)
+    cycle = np.where(completed >= 0, (completed - captured) / 1e6, np.nan)
+    gaps = np.concatenate([[np.nan], np.diff(captured) / 1e6])
+    hours = captured // HOUR_US
+    trend = []
+    for hour in np.unique(hours):
+        sel = hours == hour
+        trend.append({"hour": iso(_hour_start(int(hour))), "cars": int(sel.sum()),
+                      "cycle_s_median": _median(cycle[sel]), "measuring_s_median": _median(measuring[sel]),
+                      "gap_s_median": _median(gaps[sel])})
+    span_h = (captured[-1] - captured[0]) / HOUR_US
+    # the rate while the line ran: cars between the first and the last capture
+    outcome["jph"] = (len(rows) - 1) / span_h if span_h > 0 else None
+    outcome["cycle_s_median"] = _median(cycle)
+    return outcome, trend
+
+
+def _hour_start(hour: int) -> datetime:
+    return datetime(1970, 1, 1) + timedelta(hours=hour)
+
+
+@router.get("/overview", summary="Cpk and NOK rate per model x position; JPH and cycle-time trend")
+def overview(_: Annotated[Principal, Depends(allow(READ))], db: Annotated[Session, Depends(get_db)],
+             from_: Annotated[str | None, Query(alias="from", description="default: 24 h before `to`")] = None,
+             to: Annotated[str | None, Query(description="default: now (ISO 8601)")] = None,
+             station: str | None = None):
+    """Cells are computed as the SPC page computes its I-MR capability for the same selection
+    (measured in the window; the frozen baseline's limits where there is one), so a cell's Cpk
+    equals the SPC page's. NOK rate = NOK wheels / measured wheels; rejected wheels are counted
+    apart. Hours are UTC clock hours of capture; `cars` of an hour is its JPH."""
+    start, end = _window(from_, to)
+    end = end or utcnow()
+    start = start or end - timedelta(hours=24)
+    if start >= end:
+        raise APIError(422, "invalid_field", "from must be before to", "from")
+    # the recipes, and models of cars captured in the window whose recipe has gone since
+    candidates = {r.code for r in current_recipes(db)} | set(db.scalars(select(Inspection.model_code).distinct().where(
+        Inspection.captured_at >= start, Inspection.captured_at < end)))
+    by_model = {m: [_cell(db, m, p, station, start, end) for p in POSITIONS] for m in sorted(candidates)}
+    models = [m for m, cells in by_model.items() if any(c["wheels"] for c in cells)]
+    cells = [c for m in models for c in by_model[m]]
+    cars, trend = _line(db, station, start, end)
+    return {"from": iso(start), "to": iso(end), "station": station, "models": models, "positions": list(POSITIONS),
+            "cells": cells, "cars": cars, "trend": trend}

@@ -1,0 +1,82 @@
+// The dashboard shell: log in, the top bar, and a hash router (#/page/arg?key=value) over the pages.
+import { api, session } from "./api.js";
+import { clear, errorBox, h } from "./dom.js";
+import * as gauge from "./pages/gauge.js";
+import * as inspections from "./pages/inspections.js";
+import * as live from "./pages/live.js";
+import * as overview from "./pages/overview.js";
+import * as recipes from "./pages/recipes.js";
+import * as spc from "./pages/spc.js";
+import * as stations from "./pages/stations.js";
+
+const PAGES = { live, inspections, inspection: inspections, spc, overview, gauge, recipes, stations };
+const root = () => document.getElementById("page");
+let cleanup = null;
+let me = null;
+
+export function parseHash() {
+  const [path, qs] = location.hash.replace(/^#\/?/, "").split("?");
+  const [page, ...rest] = path.split("/");
+  return { page: page || "live", arg: rest.join("/") || null, params: Object.fromEntries(new URLSearchParams(qs || "")) };
+}
+
+// Change the query of the current page without reloading it (so a view can be bookmarked).
+export function setParams(params) {
+  const { page, arg } = parseHash();
+  const qs = new URLSearchParams(Object.entries(params).filter(([, v]) => v != null && v !== "")).toString();
+  history.replaceState(null, "", `#/${page}${arg ? `/${arg}` : ""}${qs ? `?${qs}` : ""}`);
+}
+
+function loginPage() {
+  document.querySelector("header.top").hidden = true;
+  const message = h("div");
+  const form = h("form", {
+    onsubmit: async (ev) => {
+      ev.preventDefault();
+      const data = Object.fromEntries(new FormData(form));
+      try {
+        const answer = await api("/auth/login", { method: "POST", body: data });
+        session.set({ token: answer.token, username: data.username });
+        location.hash = "#/live";
+      } catch (err) {
+        clear(message, errorBox(err.status === 401 ? new Error("Unknown user or wrong password") : err));
+      }
+    },
+  },
+  h("span", { class: "brand" }, "wheel", h("span", {}, "arch")),
+  h("label", {}, "User", h("input", { name: "username", autocomplete: "username", required: true, autofocus: true })),
+  h("label", {}, "Password", h("input", { name: "password", type: "password", autocomplete: "current-password", required: true })),
+  h("button", { class: "primary", type: "submit" }, "Log in"), message);
+  clear(root(), h("div", { class: "login panel" }, form));
+}
+
+async function route() {
+  if (cleanup) { cleanup(); cleanup = null; }
+  const { page, arg, params } = parseHash();
+  if (page === "login" || !session.get()) { me = null; loginPage(); return; }
+  if (!me) {
+    try { me = await api("/auth/me"); } catch (err) { if (err.status === 401) return; clear(root(), errorBox(err)); return; }
+    document.getElementById("who-name").textContent = session.get().username || me.name;
+    document.getElementById("who-role").textContent = me.role;
+  }
+  document.querySelector("header.top").hidden = false;
+  for (const a of document.querySelectorAll("nav.main a")) {
+    a.classList.toggle("active", a.dataset.page === page || (page === "inspection" && a.dataset.page === "inspections"));
+  }
+  const module = PAGES[page];
+  const el = clear(root());
+  if (!module) { el.append(errorBox(new Error(`no page '${page}'`))); return; }
+  try {
+    cleanup = (await module.render(el, { page, arg, params, me })) || null;
+  } catch (err) {
+    el.append(errorBox(err));
+  }
+}
+
+document.getElementById("logout").addEventListener("click", () => {
+  session.clear();
+  me = null;
+  location.hash = "#/login";
+});
+window.addEventListener("hashchange", route);
+route();

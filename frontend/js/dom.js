@@ -1,0 +1,42 @@
+// Small DOM helpers: h() builds elements; the pages never write HTML strings (no injection from data).
+
+export function h(tag, attrs = {}, ...children) {
+  const el = document.createElement(tag);
+  for (const [key, value] of Object.entries(attrs || {})) {
+    if (value == null || value === false) continue;
+    if (key === "class") el.className = value;
+    else if (key === "dataset") Object.assign(el.dataset, value);
+    else if (key.startsWith("on")) el.addEventListener(key.slice(2), value);
+    else if (key === "value") el.value = value;
+    else el.setAttribute(key, value === true ? "" : value);
+  }
+  for (const child of children.flat(Infinity)) {
+    if (child == null || child === false) continue;
+    el.append(child instanceof Node ? child : String(child));
+  }
+  return el;
+}
+
+export function clear(el, ...children) {
+  el.replaceChildren(...children.flat(Infinity).filter((c) => c != null && c !== false));
+  return el;
+}
+
+export function errorBox(err) {
+  return h("div", { class: "error", role: "alert" }, err.message || String(err));
+}
+
+export function select(name, options, value, attrs = {}) {
+  // options: [[value, label], ...]
+  return h("select", { name, ...attrs },
+    options.map(([v, label]) => h("option", { value: v, selected: String(v) === String(value ?? "") }, label)));
+}
+
+export function field(label, control) {
+  return h("label", {}, label, control);
+}
+
+export function zoom(src) {
+  const overlay = h("div", { class: "zoom", onclick: () => overlay.remove() }, h("img", { src, alt: "zoomed frame" }));
+  document.body.append(overlay);
+}

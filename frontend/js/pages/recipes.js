@@ -1,0 +1,57 @@
+// Recipes (vehicle models) for engineers: the current version, its history, and an edit that
+// PUTs a new version. Viewers see the same page without the edit controls (the API refuses them too).
+import { api } from "../api.js";
+import { clear, errorBox, h } from "../dom.js";
+import { num, when } from "../format.js";
+
+const POSITIONS = ["FL", "FR", "RL", "RR"];
+const FIELDS = [["name", "name", "text"], ["body", "body", "text"], ["rim_diameter_mm", "rim Ø mm", "number"],
+  ["lip_offset_mm", "lip offset mm", "number"], ["tolerance_mm", "tolerance ± mm", "number"]];
+
+function editor(recipe, me, saved) {
+  const readonly = !me.may_configure;
+  const input = (name, type, value) => h("input", { name, type, value, readonly, step: type === "number" ? "any" : null, size: 12 });
+  const message = h("div");
+  const form = h("form", { class: "stack", id: "recipe-form", onsubmit: async (ev) => {
+    ev.preventDefault();
+    const data = new FormData(form);
+    const doc = { format: recipe.format, code: recipe.code, nominal_mm: {} };
+    for (const [name, , type] of FIELDS) doc[name] = type === "number" ? Number(data.get(name)) : data.get(name);
+    for (const p of POSITIONS) doc.nominal_mm[p] = Number(data.get(`nominal_${p}`));
+    try {
+      const answer = await api(`/vehicle-models/${encodeURIComponent(recipe.code)}`, { method: "PUT", body: doc });
+      saved(answer);
+    } catch (err) { clear(message, errorBox(err)); }
+  } },
+  h("div", { class: "filters" }, FIELDS.map(([name, label, type]) => h("label", {}, label, input(name, type, recipe[name])))),
+  h("div", { class: "filters" }, POSITIONS.map((p) => h("label", {}, `nominal ${p} mm`, input(`nominal_${p}`, "number", recipe.nominal_mm[p])))),
+  readonly ? h("p", { class: "note" }, "read only: your role may not change recipes")
+    : h("div", { class: "filters" }, h("button", { class: "primary", type: "submit", id: "save-recipe" }, "Save as new version"),
+      h("span", { class: "note" }, "an edit never changes stored results: they keep the version they were measured with")),
+  message);
+  return form;
+}
+
+export async function render(root, { arg, params, me }) {
+  const models = await api("/vehicle-models");
+  const code = params.code || arg || models.items[0]?.code;
+  const detail = h("div", { class: "stack grow" });
+  const list = h("table", { id: "recipe-list" }, h("thead", {}, h("tr", {}, ["code", "name", "v", "FL", "FR", "RL", "RR", "±"].map((t) => h("th", {}, t)))),
+    h("tbody", {}, models.items.map((m) => h("tr", { class: "click", onclick: () => { location.hash = `#/recipes?code=${encodeURIComponent(m.code)}`; } },
+      h("td", {}, h("b", {}, m.code)), h("td", {}, m.name), h("td", {}, `v${m.version}`),
+      POSITIONS.map((p) => h("td", { class: "r" }, num(m.nominal_mm[p], 1))), h("td", { class: "r" }, num(m.tolerance_mm, 2))))));
+  clear(root, h("h1", {}, "Recipes"), h("div", { class: "row" }, h("div", { class: "panel" }, list), detail));
+
+  async function show(c) {
+    const [recipe, versions] = await Promise.all([api(`/vehicle-models/${encodeURIComponent(c)}`),
+      api(`/vehicle-models/${encodeURIComponent(c)}/versions`)]);
+    clear(detail,
+      h("div", { class: "panel" }, h("h2", {}, `${recipe.code} · ${recipe.name} — version ${recipe.version}`),
+        editor(recipe, me, () => render(root, { arg, params: { code: c }, me }))),
+      h("div", { class: "panel" }, h("h2", {}, "Versions"), h("table", {}, h("thead", {}, h("tr", {}, ["v", "created", "by", "FL", "FR", "RL", "RR", "±", "rim Ø"].map((t) => h("th", {}, t)))),
+        h("tbody", {}, versions.items.slice().reverse().map((v) => h("tr", {}, h("td", {}, `v${v.version}${v.retired ? " (retired)" : ""}`),
+          h("td", {}, when(v.created_at)), h("td", {}, v.created_by), POSITIONS.map((p) => h("td", { class: "r" }, num(v.nominal_mm[p], 2))),
+          h("td", { class: "r" }, num(v.tolerance_mm, 2)), h("td", { class: "r" }, num(v.rim_diameter_mm, 1))))))));
+  }
+  if (code) await show(code).catch((err) => clear(detail, errorBox(err)));
+}
