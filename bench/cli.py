@@ -130,3 +130,16 @@ def spc(
     report = run_spc_bench(n=n, repeats=repeats, echo=typer.echo)
     typer.echo(format_spc(report))
     _write_json(report, json_out)
+
+
+@app.command()
+def live(
+    cars: Annotated[int, typer.Option("--cars", min=2, help="results to time (after one warm-up car)")] = 25,
+    json_out: Annotated[Path | None, typer.Option("--json")] = None,
+) -> None:
+    """The dashboard's live view: stored -> shown in headless Chromium, API + worker on PostgreSQL."""
+    from bench.live import format_live, run_live_bench
+
+    report = run_live_bench(cars=cars, echo=typer.echo)
+    typer.echo(format_live(report))
+    _write_json(report, json_out)

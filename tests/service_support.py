@@ -168,3 +168,41 @@ def stop_process(proc: subprocess.Popen) -> int:
         proc.kill()
         return proc.wait()
 
+
+
+def free_port() -> int:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def start_api(settings: Settings, log_path: Path) -> tuple[subprocess.Popen, str]:
+    """A real `wheelarch serve` on a free port (what browsers and streaming clients need); waits until ready."""
+    import httpx
+
+    port = free_port()
+    log = open(log_path, "wb")
+    proc = subprocess.Popen([sys.executable, "-m", "wheelarch.cli", "serve", "--port", str(port)],
+                            env=service_env(settings), cwd=REPO, stdout=log, stderr=subprocess.STDOUT)
+    url = f"http://127.0.0.1:{port}"
+
+    def ready():
+        if proc.poll() is not None:
+            raise AssertionError(f"the API exited: {log_path.read_text()[-2000:]}")
+        try:
+            return httpx.get(f"{url}/healthz", timeout=2).status_code == 200
+        except httpx.HTTPError:
+            return False
+
+    wait_for(ready, timeout_s=60, what="the API to start")
+    return proc, url
+
+
+@pytest.fixture(scope="session")
+def api_server(service_settings, tmp_path_factory):
+    """The service API as its own process on the session's PostgreSQL database: its URL."""
+    proc, url = start_api(service_settings, tmp_path_factory.mktemp("api") / "api.log")
+    yield url
+    stop_process(proc)

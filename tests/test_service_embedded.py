@@ -13,13 +13,7 @@ import sys
 
 import httpx
 
-from tests.service_support import REPO, wait_for
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+from tests.service_support import REPO, free_port, wait_for
 
 
 def test_embedded_service_measures_the_line_cars_and_stops_cleanly(tmp_path):

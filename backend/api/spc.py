@@ -301,7 +301,8 @@ def gauge_study(model: str, position: str, vin: str, reference: float,
     rows = db.execute(select(WheelResult.arch_height_mm, WheelResult.tolerance_mm)
                       .join(Inspection, Inspection.id == WheelResult.inspection_id)
                       .where(WheelResult.model_code == model, WheelResult.position == position,
-                             WheelResult.status == "ok", Inspection.vin == vin)).all()
+                             WheelResult.status == "ok", Inspection.vin == vin)
+                      .order_by(WheelResult.measured_at, WheelResult.id)).all()
     if len(rows) < 2:
         raise APIError(404, "no_data", f"vehicle {vin} has fewer than 2 stored heights at {position}", "vin")
     values = [r[0] for r in rows]

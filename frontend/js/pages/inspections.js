@@ -70,7 +70,8 @@ async function detailPage(root, id) {
     imageUrl(path, { width: 1024 }).then((url) => { img.src = url; }).catch((err) => img.replaceWith(errorBox(err)));
     img.addEventListener("click", () => imageUrl(path).then(zoom));
     return h("figure", { dataset: { position: p } }, img, h("figcaption", {}, h("b", {}, p),
-      w.status === "ok" ? h("span", {}, num(w.arch_height_mm, 3, { unit: "mm" }), "  ", num(w.deviation_mm, 3, { sign: true, unit: "mm" }))
+      w.status === "ok" ? h("span", {}, num(w.arch_height_mm, 3, { unit: "mm" }), h("span", { class: "muted" }, "  ·  Δ "),
+        num(w.deviation_mm, 3, { sign: true, unit: "mm", cls: w.verdict === "NOK" ? "neg" : "" }))
         : h("span", { class: "reason" }, w.reason),
       verdictBadge(w.status === "ok" ? w.verdict : "REJECTED")));
   });

@@ -72,10 +72,11 @@ export async function render(root, { params }) {
       nok.on("plotly_click", open);
     }
     const hours = doc.trend.map((t) => new Date(t.hour));
+    const hourly = { x: hours, xperiod: 3600e3, xperiodalignment: "middle" }; // each value spans its clock hour
     await draw(trend, [
-      { type: "bar", x: hours, y: doc.trend.map((t) => t.cars), name: "JPH (cars in the hour)", marker: { color: "rgba(56,189,248,.6)" } },
-      { x: hours, y: doc.trend.map((t) => t.cycle_s_median), name: "cycle time, median (s)", yaxis: "y2", mode: "lines+markers", line: { color: "#e879f9" } },
-      { x: hours, y: doc.trend.map((t) => t.gap_s_median), name: "gap between cars, median (s)", yaxis: "y2", mode: "lines+markers", line: { color: COLORS.spec, dash: "dot" } },
+      { ...hourly, type: "bar", y: doc.trend.map((t) => t.cars), name: "JPH (cars in the hour)", marker: { color: "rgba(56,189,248,.6)" } },
+      { ...hourly, y: doc.trend.map((t) => t.cycle_s_median), name: "cycle time, median (s)", yaxis: "y2", mode: "lines+markers", line: { color: "#e879f9" } },
+      { ...hourly, y: doc.trend.map((t) => t.gap_s_median), name: "gap between cars, median (s)", yaxis: "y2", mode: "lines+markers", line: { color: COLORS.spec, dash: "dot" } },
     ], { title: { text: "Jobs per hour and cycle time", x: 0.01 }, xaxis: { type: "date" }, yaxis: { title: { text: "JPH" } },
       yaxis2: { title: { text: "s" }, overlaying: "y", side: "right", gridcolor: "rgba(0,0,0,0)", color: COLORS.text } });
     out.dataset.ready = "true";

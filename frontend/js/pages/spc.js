@@ -89,7 +89,8 @@ function histogramChart(el, doc) {
 }
 
 function violationList(doc) {
-  const items = [...doc.violations_named.map((v) => ({ ...v, chart: doc.chart === "imr" ? "I" : doc.chart })),
+  const main = { imr: "I", "xbar-r": "X̄", "xbar-s": "X̄", ewma: "EWMA", cusum: "CUSUM" }[doc.chart];
+  const items = [...doc.violations_named.map((v) => ({ ...v, chart: main })),
     ...Object.entries(doc.range_violations || {}).map(([rule, points]) => ({ rule: Number(rule), name: doc.rule_names[rule], points, chart: doc.range_name }))];
   if (!items.length) return h("p", { class: "muted", id: "no-violations" }, "No rule violations: the process is in statistical control.");
   const at = (i) => (doc.labels ? doc.labels[i] : when(new Date(doc.times_ms[i]).toISOString()));

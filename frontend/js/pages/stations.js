@@ -32,13 +32,13 @@ function cameraPanel(station, position, cam, me, saved) {
     h("span", { class: "pill" }, `calibration v${cam.calibration_version}`), h("span", { class: "muted" }, `${when(cam.created_at)} by ${cam.created_by}`)),
   h("p", { class: "muted" }, "image ", `${doc.image_size?.[0]}×${doc.image_size?.[1]} px · fx `, num(doc.K?.[0]?.[0], 1),
     " · t ", (doc.t || []).map((v, i) => [i ? ", " : "", num(v, 1)]), " mm · correction k1 ", num(doc.correction?.k1, 5), " b ", num(doc.correction?.b, 3)),
-  text, save, me.may_configure ? null : h("p", { class: "note" }, "read only: your role may not change calibrations"), message,
-  h("button", { type: "button", class: "ghost", onclick: async () => {
+  text, me.may_configure ? null : h("p", { class: "note" }, "read only: your role may not change calibrations"), message,
+  h("div", { class: "filters" }, save, h("button", { type: "button", class: "ghost", onclick: async () => {
     const v = await api(`/stations/${encodeURIComponent(station)}/cameras/${position}/versions`);
     clear(versions, h("table", {}, h("thead", {}, h("tr", {}, ["v", "created", "by", "k1", "b"].map((t) => h("th", {}, t)))),
       h("tbody", {}, v.items.slice().reverse().map((c) => h("tr", {}, h("td", {}, `v${c.calibration_version}`), h("td", {}, when(c.created_at)),
         h("td", {}, c.created_by), h("td", { class: "r" }, num(c.correction?.k1, 5)), h("td", { class: "r" }, num(c.correction?.b, 3)))))));
-  } }, "show versions"), versions);
+  } }, "show versions")), versions);
   return h("div", { class: "panel" }, form);
 }
 

@@ -1,0 +1,178 @@
+"""The dashboard in a real headless Chromium (Debian's /usr/bin/chromium, driven by Playwright; no
+browser download): log in, the live view updating when a worker stores a twin car, an SPC chart
+with a planted rule violation highlighted and named, the overview, and viewers without edit
+controls. Shown numbers are checked against the API's answers. Screenshots go to out/screenshots/."""
+
+from __future__ import annotations
+
+from datetime import datetime
+
+import httpx
+import numpy as np
+import pytest
+
+from bench.live import launch_chromium, log_in
+from bench.spc import insert_series
+from tests.service_support import REPO, bearer, car_form, start_worker, stop_process
+
+SHOTS = REPO / "out" / "screenshots"
+SPC_START = datetime(2026, 5, 4, 6, 0, 0)
+PASSWORDS = {"viewer": ("viewer-1", "viewer-password-1"), "engineer": ("engineer-1", "engineer-password-1")}
+
+
+@pytest.fixture(scope="module")
+def chromium():
+    from playwright.sync_api import sync_playwright
+
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    with sync_playwright() as pw:
+        browser = launch_chromium(pw)
+        yield browser
+        browser.close()
+
+
+def open_as(chromium, api_server, tokens, role: str, route: str = "live"):
+    assert tokens[role]  # the users exist (the tokens fixture makes them)
+    context = chromium.new_context(viewport={"width": 1600, "height": 1000})
+    page = context.new_page()
+    errors: list[str] = []
+    page.on("pageerror", lambda exc: errors.append(str(exc)))
+    log_in(page, api_server, *PASSWORDS[role], route=route)
+    page.js_errors = errors
+    return page
+
+
+def shown(page, selector: str) -> list[tuple[float, str]]:
+    """(API value, text) of every number under a selector."""
+    return [tuple(pair) for pair in page.eval_on_selector_all(
+        f"{selector} .num[data-value]", "els => els.map(e => [Number(e.dataset.value), e.firstChild.textContent])")]
+
+
+def api(api_server, tokens, path, **params):
+    resp = httpx.get(f"{api_server}/api/v1{path}", params=params, headers=bearer(tokens["viewer"]), timeout=30)
+    assert resp.status_code == 200, resp.text
+    return resp.json()
+
+
+@pytest.fixture(scope="module")
+def spc_series(service_settings, client):
+    rng = np.random.default_rng(7)
+    values = 350.0 + rng.normal(0, 0.1, 60)
+    values[45] = 351.4  # planted: rule 1 at point 45
+    insert_series(service_settings.sqlalchemy_url, "DASH", "FL", values, SPC_START, step_s=120.0,
+                  vins=[f"DASHCAR{i:04d}" for i in range(60)])
+    return values
+
+
+def test_live_view_updates_when_a_car_is_stored(chromium, api_server, service_settings, tokens, twin_car, tmp_path):
+    page = open_as(chromium, api_server, tokens, "engineer")
+    page.wait_for_selector("#live-conn.live")
+    worker = start_worker(service_settings, tmp_path / "worker.log")
+    try:
+        data, files = car_form(twin_car, vin="WTWINBROWSER0001")
+        posted = httpx.post(f"{api_server}/api/v1/inspections", data=data, files=files,
+                            headers=bearer(tokens["station"]), timeout=60).json()
+        # the worker may first measure cars that earlier tests left queued
+        page.wait_for_selector(f"#live-car[data-inspection-id='{posted['id']}']", timeout=240_000)
+    finally:
+        assert stop_process(worker) == 0
+    insp = api(api_server, tokens, f"/inspections/{posted['id']}")
+    assert insp["status"] == "done"
+    for w in insp["wheels"]:
+        tile = f".tile[data-position='{w['position']}']"
+        height = shown(page, f"{tile} [data-field=height]")
+        assert height == [(w["arch_height_mm"], f"{w['arch_height_mm']:.3f}")]
+        deviation = shown(page, f"{tile} [data-field=deviation]")[0]
+        assert deviation[0] == w["deviation_mm"] and float(deviation[1]) == round(w["deviation_mm"], 3)
+        assert page.inner_text(f"{tile} [data-field=verdict]") == w["verdict"]
+        assert [v for v, _ in shown(page, f"{tile} [data-field=hub]")] == w["hub_center_px"]
+    assert shown(page, "[data-field=cycle]") == [(insp["cycle_time_s"], f"{insp['cycle_time_s']:.2f}")]
+    assert page.inner_text("[data-field=car-verdict]") == insp["verdict"]
+    # the thumbnails are the API's annotated frames, scaled down; a click zooms to the full frame
+    page.wait_for_function("() => [...document.querySelectorAll('.tile img.thumb')].every(i => i.naturalWidth === 480)")
+    page.screenshot(path=str(SHOTS / "live.png"), full_page=True)
+    page.click(".tile[data-position='FL'] img.thumb")
+    page.wait_for_function("() => document.querySelector('.zoom img')?.naturalWidth === 2048")
+    page.screenshot(path=str(SHOTS / "live-zoom.png"))
+    page.click(".zoom")
+    page.click(f"a[href='#/inspection/{insp['id']}']")
+    page.wait_for_function("() => [...document.querySelectorAll('.frames img')].length === 4 && "
+                           "[...document.querySelectorAll('.frames img')].every(i => i.naturalWidth === 1024)")
+    page.screenshot(path=str(SHOTS / "inspection.png"), full_page=True)
+    assert not page.js_errors
+
+
+def test_spc_chart_highlights_and_names_the_planted_violation(chromium, api_server, tokens, spc_series):
+    doc = api(api_server, tokens, "/spc/DASH/FL", chart="imr")
+    assert 45 in doc["violations"]["1"]
+    page = open_as(chromium, api_server, tokens, "engineer", "spc?model=DASH&position=FL&chart=imr")
+    page.wait_for_selector("[data-ready=true]")
+    item = page.inner_text("#violations li[data-rule='1'][data-chart='I']")
+    assert "1 point beyond the control limits" in item and "#45 " in item
+    flagged = sorted({i for idx in doc["violations"].values() for i in idx})
+    marked = page.evaluate("() => document.getElementById('chart-main').data.find(t => t.name === 'rule violation').y")
+    assert marked == [doc["points"][i] for i in flagged]  # the red rings sit on exactly the flagged points
+    for stat, value, digits in [("center", doc["center"], 4), ("sigma", doc["sigma"], 4),
+                                ("ucl", doc["limits"][1], 4), ("cpk", doc["capability"]["cpk"]["value"], 3)]:
+        assert shown(page, f"[data-stat={stat}]") == [(value, f"{value:.{digits}f}")], stat
+    for index in ("cp", "cpk", "pp", "ppk", "cpm"):
+        value, text = shown(page, f"#capability tr[data-index={index}]")[0]
+        assert value == doc["capability"][index]["value"] and text == f"{value:.3f}"
+    assert page.query_selector("#freeze-baseline") is not None  # an engineer may freeze limits
+    page.screenshot(path=str(SHOTS / "spc-imr.png"), full_page=True)
+    page.select_option("select[name=chart]", "xbar-r")
+    page.select_option("select[name=subgroup]", "5")
+    page.evaluate("() => { document.querySelector('[data-ready]').dataset.ready = 'false'; }")
+    page.click("#spc-form button[type=submit]")
+    page.wait_for_selector("[data-ready=true]")
+    xbar = api(api_server, tokens, "/spc/DASH/FL", chart="xbar-r", subgroup="5")
+    assert page.evaluate("() => document.getElementById('chart-dispersion').data[0].name") == "R"
+    assert shown(page, "[data-stat=center]") == [(xbar["center"], f"{xbar['center']:.4f}")]
+    page.screenshot(path=str(SHOTS / "spc-xbar-r.png"), full_page=True)
+    assert not page.js_errors
+
+
+def test_overview_shows_the_api_figures(chromium, api_server, tokens, spc_series):
+    window = {"from": "2026-05-04T06:00:00.000Z", "to": "2026-05-04T08:00:00.000Z"}
+    doc = api(api_server, tokens, "/overview", **window)
+    page = open_as(chromium, api_server, tokens, "viewer", f"overview?from={window['from']}&to={window['to']}")
+    page.wait_for_selector("[data-ready=true]")
+    assert shown(page, "[data-stat=cars]") == [(doc["cars"]["cars"], str(doc["cars"]["cars"]))]
+    z = page.evaluate("() => document.getElementById('heat-cpk').data[0].z")
+    cells = {(c["model"], c["position"]): c["cpk"] for c in doc["cells"]}
+    assert z == [[cells[(m, p)] for p in doc["positions"]] for m in doc["models"]]
+    page.screenshot(path=str(SHOTS / "overview.png"), full_page=True)
+    assert not page.js_errors
+
+
+def test_viewer_sees_no_edit_controls_and_an_engineer_edit_makes_a_version(chromium, api_server, tokens, spc_series):
+    engineer = bearer(tokens["engineer"])
+    recipe = {"code": "DASHR", "name": "Dashboard test", "body": "sedan", "rim_diameter_mm": 431.8, "lip_offset_mm": 30.0,
+              "nominal_mm": {"FL": 765.0, "FR": 765.0, "RL": 770.0, "RR": 770.0}, "tolerance_mm": 1.0}
+    assert httpx.post(f"{api_server}/api/v1/vehicle-models", json=recipe, headers=engineer).status_code == 201
+
+    viewer = open_as(chromium, api_server, tokens, "viewer", "recipes?code=DASHR")
+    viewer.wait_for_selector("#recipe-form")
+    assert viewer.query_selector("#save-recipe") is None
+    assert viewer.eval_on_selector_all("#recipe-form input", "els => els.every(e => e.readOnly)")
+    viewer.screenshot(path=str(SHOTS / "recipes-viewer.png"), full_page=True)
+    viewer.goto(f"{api_server}/ui/#/stations")
+    viewer.wait_for_selector("form[data-camera=FL]")
+    assert viewer.query_selector("form[data-camera] button[type=submit]") is None
+    assert viewer.eval_on_selector_all("textarea[name=camera]", "els => els.length === 4 && els.every(e => e.readOnly)")
+    viewer.goto(f"{api_server}/ui/#/spc?model=DASH&position=FL&chart=imr")
+    viewer.wait_for_selector("[data-ready=true]")
+    assert viewer.query_selector("#freeze-baseline") is None
+
+    page = open_as(chromium, api_server, tokens, "engineer", "recipes?code=DASHR")
+    page.wait_for_selector("#save-recipe")
+    page.fill("#recipe-form input[name=tolerance_mm]", "1.5")
+    page.click("#save-recipe")
+    page.wait_for_selector("text=DASHR · Dashboard test — version 2")
+    current = api(api_server, tokens, "/vehicle-models/DASHR")
+    assert current["version"] == 2 and current["tolerance_mm"] == 1.5 and current["created_by"] == "user:engineer-1"
+    page.screenshot(path=str(SHOTS / "recipes-engineer.png"), full_page=True)
+    page.goto(f"{api_server}/ui/#/stations")
+    page.wait_for_selector("form[data-camera=FL] button[type=submit]")
+    page.screenshot(path=str(SHOTS / "stations.png"), full_page=True)
+    assert not viewer.js_errors and not page.js_errors
