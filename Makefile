@@ -3,6 +3,7 @@ PYTHON ?= python3.11
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+CHROMIUM := /usr/bin/chromium
 
 .PHONY: run test setup demo bench clean
 
@@ -25,8 +26,12 @@ demo: setup
 	$(BIN)/wheelarch sim render --scenario field --count 1 --workers 2 --out out/demo
 	$(BIN)/wheelarch bench evaluate out/demo/truth.jsonl
 
-test: setup
+test: setup $(CHROMIUM)
 	$(BIN)/python -m pytest -q
+
+# The dashboard's browser tests drive Debian's chromium (Playwright never downloads a browser).
+$(CHROMIUM):
+	DEBIAN_FRONTEND=noninteractive apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium
 
 bench: setup
 	$(BIN)/wheelarch bench accuracy --scenario field --per-model 40

@@ -120,6 +120,7 @@ def test_type1_gauge_answer_carries_the_values_in_time_order(client, tokens, grr
     doc = client.get("/api/v1/spc/GRR/FL/gauge?vin=GRRCAR2&reference=350", headers=bearer(tokens["viewer"])).json()
     assert doc["values"] == pytest.approx([grr_study[2, 0, 0], grr_study[2, 0, 1], grr_study[2, 0, 2],
                                            grr_study[2, 1, 0], grr_study[2, 1, 1], grr_study[2, 1, 2]])
+    assert doc["band"] == pytest.approx([350 - 0.2, 350 + 0.2])  # reference +- K T / 2, K 20 %, T 2 mm
 
 
 def test_me_tells_the_role_and_whether_it_may_configure(client, tokens):
@@ -128,6 +129,16 @@ def test_me_tells_the_role_and_whether_it_may_configure(client, tokens):
     assert viewer == {"name": "user:viewer-1", "role": "viewer", "station_id": None, "may_configure": False}
     assert engineer["role"] == "engineer" and engineer["may_configure"] is True
     assert client.get("/api/v1/auth/me").status_code == 401
+
+
+def test_logout_ends_the_session_token(client, tokens):
+    token = client.post("/api/v1/auth/login", json={"username": "viewer-1", "password": "viewer-password-1"}).json()["token"]
+    assert client.get("/api/v1/auth/me", headers=bearer(token)).status_code == 200
+    assert client.post("/api/v1/auth/logout", headers=bearer(token)).status_code == 204
+    assert client.get("/api/v1/auth/me", headers=bearer(token)).status_code == 401
+    machine = client.post("/api/v1/auth/logout", headers=bearer(tokens["mes"]))
+    assert machine.status_code == 422 and machine.json()["code"] == "not_a_session"
+    assert client.get("/api/v1/auth/me", headers=bearer(tokens["mes"])).status_code == 200
 
 
 def test_viewer_cannot_write_what_the_dashboard_edits(client, tokens):

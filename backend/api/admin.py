@@ -6,11 +6,12 @@ from datetime import timedelta
 from typing import Annotated
 
 from fastapi import APIRouter, Depends, Query, Request
+from fastapi.security import HTTPAuthorizationCredentials
 from pydantic import BaseModel, Field
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
-from backend.api.deps import allow, current_principal, get_db
+from backend.api.deps import allow, bearer, current_principal, get_db
 from backend.audit import audit
 from backend.db import utcnow
 from backend.errors import APIError
@@ -56,6 +57,17 @@ def login(body: Login, request: Request, db: Annotated[Session, Depends(get_db)]
 @router.get("/auth/me", summary="Who this token is and what it may do")
 def whoami(p: Annotated[Principal, Depends(current_principal)]):
     return {"name": p.name, "role": p.role, "station_id": p.station_id, "may_configure": p.role in CONFIGURE}
+
+
+@router.post("/auth/logout", status_code=204, summary="End this session (its token stops working)")
+def logout(p: Annotated[Principal, Depends(current_principal)], db: Annotated[Session, Depends(get_db)],
+           creds: Annotated[HTTPAuthorizationCredentials, Depends(bearer)]):
+    key = db.scalars(select(ApiKey).where(ApiKey.key_sha256 == token_sha256(creds.credentials))).first()
+    if key.kind != "session":
+        raise APIError(422, "not_a_session", "machine keys are revoked by an admin (DELETE /api/v1/api-keys/{id})")
+    key.revoked_at = utcnow()
+    audit(db, p.name, "user.logout", "user", p.name.removeprefix("user:"))
+    db.commit()
 
 
 def create_user(db: Session, username: str, password: str, role: str, actor: str) -> User:

@@ -306,8 +306,11 @@ def gauge_study(model: str, position: str, vin: str, reference: float,
     if len(rows) < 2:
         raise APIError(404, "no_data", f"vehicle {vin} has fewer than 2 stored heights at {position}", "vin")
     values = [r[0] for r in rows]
+    study = type1_study(values, reference, 2 * rows[-1][1])
+    half = study["k"] * study["tolerance"] / 2
+    # values in time order for the run chart, and the band reference +- K T / 2 it is drawn against
     return {"vin": vin, "model": model, "position": position, "values": values,
-            **type1_study(values, reference, 2 * rows[-1][1])}
+            "band": [reference - half, reference + half], **study}
 
 
 # AIAG MSA: a measuring system is acceptable under 10 % GRR, may be under 30 %, is not above

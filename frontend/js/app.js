@@ -50,7 +50,10 @@ function loginPage() {
   clear(root(), h("div", { class: "login panel" }, form));
 }
 
+let generation = 0; // a page still loading when the hash changes again must not draw over the new one
+
 async function route() {
+  const mine = ++generation;
   if (cleanup) { cleanup(); cleanup = null; }
   const { page, arg, params } = parseHash();
   if (page === "login" || !session.get()) { me = null; loginPage(); return; }
@@ -63,17 +66,22 @@ async function route() {
   for (const a of document.querySelectorAll("nav.main a")) {
     a.classList.toggle("active", a.dataset.page === page || (page === "inspection" && a.dataset.page === "inspections"));
   }
+  if (mine !== generation) return;
   const module = PAGES[page];
-  const el = clear(root());
+  const el = h("div"); // each page draws into its own element: a stale one is detached, drawing nowhere
+  clear(root(), el);
   if (!module) { el.append(errorBox(new Error(`no page '${page}'`))); return; }
   try {
-    cleanup = (await module.render(el, { page, arg, params, me })) || null;
+    const stop = (await module.render(el, { page, arg, params, me })) || null;
+    if (mine === generation) cleanup = stop;
+    else if (stop) stop();
   } catch (err) {
     el.append(errorBox(err));
   }
 }
 
-document.getElementById("logout").addEventListener("click", () => {
+document.getElementById("logout").addEventListener("click", async () => {
+  await api("/auth/logout", { method: "POST" }).catch(() => {}); // the token stops working on the server too
   session.clear();
   me = null;
   location.hash = "#/login";

@@ -15,7 +15,6 @@ function passBadge(passed, text) {
 async function typeOne(out, p) {
   const doc = await api(`/spc/${encodeURIComponent(p.model)}/${p.position}/gauge`, { params: { vin: p.vin, reference: p.reference } });
   const run = h("div", { class: "plot small", id: "gauge-run" });
-  const band = (doc.k * doc.tolerance) / 2;
   clear(out, h("div", { class: "panel stack", id: "type1" },
     h("div", { class: "filters" }, h("h2", {}, `Type-1 study · ${doc.vin} · ${doc.model} ${doc.position}`),
       passBadge(doc.passed, doc.passed ? "capable" : "not capable")),
@@ -36,8 +35,8 @@ async function typeOne(out, p) {
   await draw(run, [
     { x, y: doc.values, name: "measured", mode: "lines+markers", line: { color: COLORS.accent } },
     { x, y: flat(doc.reference), name: "reference", mode: "lines", line: { color: COLORS.center } },
-    { x, y: flat(doc.reference + band), name: "reference ± K·T/2", mode: "lines", line: { color: COLORS.spec, dash: "dash" } },
-    { x, y: flat(doc.reference - band), showlegend: false, mode: "lines", line: { color: COLORS.spec, dash: "dash" } },
+    { x, y: flat(doc.band[1]), name: "reference ± K·T/2", mode: "lines", line: { color: COLORS.spec, dash: "dash" } },
+    { x, y: flat(doc.band[0]), showlegend: false, mode: "lines", line: { color: COLORS.spec, dash: "dash" } },
   ], { title: { text: "Run chart", x: 0.01 }, xaxis: { title: { text: "measurement" } }, yaxis: { title: { text: "mm" } } });
 }
 

@@ -115,7 +115,8 @@ function capabilityTable(cap) {
       h("tr", {}, h("td", {}, "n"), h("td", { class: "r" }, int(cap.n))),
       h("tr", {}, h("td", {}, "centre"), h("td", { class: "r" }, num(cap.center, 4, { unit: "mm" }))),
       h("tr", {}, h("td", {}, "σ within / overall"), h("td", { class: "r" }, num(cap.sigma_within, 4), " / ", num(cap.sigma_overall, 4))),
-      h("tr", {}, h("td", {}, "expected out of spec"), h("td", { class: "r" }, num(cap.expected_below + cap.expected_above, 4, { percent: true }), " %")),
+      h("tr", {}, h("td", {}, "expected below / above"), h("td", { class: "r" }, num(cap.expected_below, 4, { percent: true }), " / ",
+        num(cap.expected_above, 4, { percent: true }), " %")),
       h("tr", {}, h("td", {}, "observed below / above"), h("td", { class: "r" }, num(cap.observed_below, 2, { percent: true }), " / ",
         num(cap.observed_above, 2, { percent: true }), " %")),
       h("tr", {}, h("td", {}, "normality (Anderson–Darling)"), h("td", { class: "r" }, norm
