@@ -56,20 +56,26 @@ def pg_database():
 
 @pytest.fixture(scope="session")
 def service_settings(pg_database, tmp_path_factory) -> Settings:
-    from backend.db import make_engine, make_sessionmaker
-    from backend.migrate import upgrade
-    from backend.seed import save_credentials, seed_twin
-
     settings = Settings(data_dir=tmp_path_factory.mktemp("service"), database_url=pg_database, broker_url=REDIS_URL,
                         queue_prefix=f"wheelarch-test-{uuid.uuid4().hex[:8]}", webhook_backoff_s=0.2,
                         webhook_max_attempts=4, max_upload_bytes=24 * 1024 * 1024)
+    prepare_database(settings)
+    yield settings
+    delete_queues(settings)
+
+
+def prepare_database(settings: Settings) -> dict:
+    """Migrate and seed the settings' database; the credentials (also in its data_dir)."""
+    from backend.db import make_engine, make_sessionmaker
+    from backend.migrate import upgrade
+    from backend.seed import read_credentials, save_credentials, seed_twin
+
     upgrade(settings.sqlalchemy_url)
     engine = make_engine(settings.sqlalchemy_url)
     with make_sessionmaker(engine)() as db:
         save_credentials(settings.data_dir, seed_twin(db))
     engine.dispose()
-    yield settings
-    delete_queues(settings)
+    return read_credentials(settings.data_dir)
 
 
 @pytest.fixture(scope="session")

@@ -17,7 +17,7 @@ from backend.models import Event, Inspection
 from backend.settings import Settings
 from backend.spc import capability, estimate_imr, gage_rr_anova
 from bench.spc import insert_series
-from tests.service_support import bearer, start_api, stop_process
+from tests.service_support import bearer, prepare_database, start_api, stop_process
 
 OVERVIEW_START = datetime(2026, 4, 6, 6, 0, 0)
 GRR_START = datetime(2026, 4, 8, 6, 0, 0)
@@ -255,16 +255,11 @@ def test_two_api_processes_stream_the_same_events(api_server, service_settings, 
 
 def test_stream_on_sqlite(tmp_path):
     from backend.db import make_engine, make_sessionmaker
-    from backend.migrate import upgrade
-    from backend.seed import save_credentials, seed_twin
 
     settings = Settings(data_dir=tmp_path, broker_url="filesystem://")
-    upgrade(settings.sqlalchemy_url)
+    creds = prepare_database(settings)
     engine = make_engine(settings.sqlalchemy_url)
     sessions = make_sessionmaker(engine)
-    with sessions() as db:
-        creds = seed_twin(db)
-    save_credentials(tmp_path, creds)
     proc, url = start_api(settings, tmp_path / "api.log")
     try:
         token = httpx.post(f"{url}/api/v1/auth/login", json=creds["admin"]).json()["token"]
