@@ -21,6 +21,8 @@ from backend.settings import Settings
 
 PG_ADMIN = "postgresql://postgres@127.0.0.1:5432/postgres"
 REDIS_URL = "redis://127.0.0.1:6379/0"
+START = datetime(2026, 1, 1)  # the bench's cars: one every STEP_S from here
+STEP_S = 30.0
 
 
 def insert_series(pg_url: str, model: str, position: str, values, start: datetime, step_s: float = 60.0,
@@ -87,20 +89,23 @@ def run_spc_bench(n: int = 100_000, repeats: int = 15, echo=print) -> dict:
         engine.dispose()
         rng = np.random.default_rng(0)
         t0 = time.perf_counter()
-        insert_series(settings.sqlalchemy_url, "A", "FL", 350.0 + rng.normal(0, 0.15, n), datetime(2026, 1, 1),
-                      step_s=30.0, shifts=("A",) * 960 + ("B",) * 960)
+        insert_series(settings.sqlalchemy_url, "A", "FL", 350.0 + rng.normal(0, 0.15, n), START,
+                      step_s=STEP_S, shifts=("A",) * 960 + ("B",) * 960)
         with psycopg.connect(PG_ADMIN.rsplit("/", 1)[0] + f"/{db_name}", autocommit=True) as conn:
             conn.execute("ANALYZE")
         seed_s = time.perf_counter() - t0
         echo(f"seeded {n} stored heights of A/FL in {seed_s:.1f} s")
         app = create_app(settings)
-        cases = {"imr": "chart=imr", "xbar-r, subgroup 5": "chart=xbar-r&subgroup=5",
-                 "xbar-s, per hour": "chart=xbar-s&subgroup=hour", "ewma": "chart=ewma", "cusum": "chart=cusum"}
+        cases = {name: f"/api/v1/spc/A/FL?{query}" for name, query in (
+            ("imr", "chart=imr"), ("xbar-r, subgroup 5", "chart=xbar-r&subgroup=5"),
+            ("xbar-s, per hour", "chart=xbar-s&subgroup=hour"), ("ewma", "chart=ewma"), ("cusum", "chart=cusum"))}
+        # the management overview over the same cars: every model x position cell, and the hourly trend
+        end = (START + timedelta(seconds=STEP_S * n)).isoformat() + "Z"
+        cases["overview (all cars)"] = f"/api/v1/overview?from={START.isoformat()}Z&to={end}"
         report: dict = {"n": n, "repeats": repeats, "seed_s": seed_s, "database": "postgresql", "cases": {}}
         with TestClient(app) as client:
             headers = _login(client, settings)
-            for name, query in cases.items():
-                url = f"/api/v1/spc/A/FL?{query}"
+            for name, url in cases.items():
                 for _ in range(2):  # warm-up: connection pool, first-call caches
                     resp = client.get(url, headers=headers)
                     resp.raise_for_status()
@@ -112,7 +117,8 @@ def run_spc_bench(n: int = 100_000, repeats: int = 15, echo=print) -> dict:
                     resp.raise_for_status()
                 doc = resp.json()
                 report["cases"][name] = {"median_ms": statistics.median(times), "max_ms": max(times),
-                                         "points": len(doc["points"]), "values": doc["values"],
+                                         "points": len(doc.get("points", doc.get("trend", []))),
+                                         "values": doc["values"] if "values" in doc else doc["cars"]["cars"],
                                          "bytes": len(resp.content)}
         app.state.engine.dispose()
         return report
@@ -123,7 +129,7 @@ def run_spc_bench(n: int = 100_000, repeats: int = 15, echo=print) -> dict:
 
 def format_spc(report: dict) -> str:
     lines = [f"SPC chart endpoint, {report['n']} stored heights of one model/position, PostgreSQL, "
-             f"{report['repeats']} requests each", f"{'chart':<22}{'points':>8}{'median ms':>11}{'max ms':>9}{'MB':>7}"]
+             f"{report['repeats']} requests each", f"{'request':<22}{'points':>8}{'median ms':>11}{'max ms':>9}{'MB':>7}"]
     for name, c in report["cases"].items():
         lines.append(f"{name:<22}{c['points']:>8}{c['median_ms']:>11.1f}{c['max_ms']:>9.1f}{c['bytes'] / 1e6:>7.2f}")
     return "\n".join(lines)

@@ -57,30 +57,33 @@ def _median(values: np.ndarray) -> float | None:
 def _line(db: Session, station: str | None, from_, to) -> tuple[dict, list[dict]]:
     """Cars by outcome, and per clock hour of capture: cars (= JPH), median cycle time (capture to
     stored verdict), median measuring time and median gap between consecutive cars."""
-    q = select(epoch_us(Inspection.captured_at), epoch_us(Inspection.completed_at), Inspection.duration_s,
-               Inspection.status, Inspection.verdict).where(Inspection.captured_at >= from_, Inspection.captured_at < to)
+    window = [Inspection.captured_at >= from_, Inspection.captured_at < to]
     if station:
-        q = q.where(Inspection.station_id == station)
-    rows = db.execute(q.order_by(Inspection.captured_at, Inspection.id)).all()
-    outcome = {"cars": len(rows), "OK": 0, "NOK": 0, "INCOMPLETE": 0, "failed": 0, "queued": 0}
-    for *_, status, verdict in rows:
-        outcome[verdict if status == "done" else status] += 1
+        window.append(Inspection.station_id == station)
+    outcome = {"cars": 0, "OK": 0, "NOK": 0, "INCOMPLETE": 0, "failed": 0, "queued": 0}
+    for status, verdict, n in db.execute(select(Inspection.status, Inspection.verdict, func.count())
+                                         .where(*window).group_by(Inspection.status, Inspection.verdict)):
+        outcome[verdict if status == "done" and verdict else status] += n
+        outcome["cars"] += n
     done = outcome["OK"] + outcome["NOK"] + outcome["INCOMPLETE"]
     outcome["nok_rate"] = outcome["NOK"] / done if done else None
+    # per car three numbers in capture order, -1 where not measured yet; the driver's tuples into
+    # numpy (Row objects and Python loops cost half a second for 10^5 cars)
+    q = select(epoch_us(Inspection.captured_at), func.coalesce(epoch_us(Inspection.completed_at), -1),
+               func.coalesce(Inspection.duration_s, -1.0)).where(*window).order_by(Inspection.captured_at,
+                                                                                   Inspection.id)
+    rows = db.connection().execute(q).cursor.fetchall()
     if not rows:
         return {**outcome, "jph": None, "cycle_s_median": None}, []
-    captured = np.array([r[0] for r in rows], dtype=np.int64)
-    completed = np.array([r[1] if r[1] is not None else -1 for r in rows], dtype=np.int64)
-    measuring = np.array([r[2] if r[2] is not None else np.nan for r in rows], dtype=float)
+    captured, completed, measuring = np.array(rows, dtype=np.float64).T  # microseconds: exact below 2^53
     cycle = np.where(completed >= 0, (completed - captured) / 1e6, np.nan)
+    measuring = np.where(measuring >= 0, measuring, np.nan)
     gaps = np.concatenate([[np.nan], np.diff(captured) / 1e6])
-    hours = captured // HOUR_US
-    trend = []
-    for hour in np.unique(hours):
-        sel = hours == hour
-        trend.append({"hour": iso(_hour_start(int(hour))), "cars": int(sel.sum()),
-                      "cycle_s_median": _median(cycle[sel]), "measuring_s_median": _median(measuring[sel]),
-                      "gap_s_median": _median(gaps[sel])})
+    hours, starts = np.unique(captured // HOUR_US, return_index=True)  # capture order: each hour is one run
+    ends = np.append(starts[1:], len(captured))
+    trend = [{"hour": iso(_hour_start(int(hour))), "cars": int(b - a), "cycle_s_median": _median(cycle[a:b]),
+              "measuring_s_median": _median(measuring[a:b]), "gap_s_median": _median(gaps[a:b])}
+             for hour, a, b in zip(hours, starts, ends)]
     span_h = (captured[-1] - captured[0]) / HOUR_US
     # the rate while the line ran: cars between the first and the last capture
     outcome["jph"] = (len(rows) - 1) / span_h if span_h > 0 else None
