@@ -31,7 +31,8 @@ def overview_series(service_settings, client):
     rr = 350.0 + rng.normal(0.3, 0.25, 80)
     vins = [f"OVWCAR{i:05d}" for i in range(80)]
     for position, values in (("FL", fl), ("RR", rr)):
-        insert_series(service_settings.sqlalchemy_url, "OVW", position, values, OVERVIEW_START, step_s=90.0, vins=vins)
+        insert_series(service_settings.sqlalchemy_url, "OVW", position, values, OVERVIEW_START, step_s=90.0, vins=vins,
+                      station="OVW-1")
     return {"FL": fl, "RR": rr}
 
 
@@ -40,7 +41,7 @@ def test_overview_cells_equal_the_spc_engine(client, tokens, overview_series):
     resp = client.get("/api/v1/overview", params=window, headers=bearer(tokens["viewer"]))
     assert resp.status_code == 200, resp.text
     doc = resp.json()
-    assert doc["models"] == ["OVW"] and doc["positions"] == ["FL", "FR", "RL", "RR"]
+    assert "OVW" in doc["models"] and doc["positions"] == ["FL", "FR", "RL", "RR"]
     cells = {c["position"]: c for c in doc["cells"] if c["model"] == "OVW"}
     for position, values in overview_series.items():
         ref = capability(values, 349.0, 351.0, estimate_imr(values).sigma)
@@ -52,14 +53,30 @@ def test_overview_cells_equal_the_spc_engine(client, tokens, overview_series):
     assert cells["FL"]["nok"] == 1
     assert cells["FR"] == {**cells["FR"], "wheels": 0, "cpk": None, "nok_rate": None}
     cars = doc["cars"]
+    cars = client.get("/api/v1/overview", params={**window, "station": "OVW-1"}, headers=bearer(tokens["viewer"])).json()
+    assert cars["models"] == ["OVW"]
+    cars, trend = cars["cars"], cars["trend"]
     assert cars["cars"] == 160 and cars["OK"] == 160 and cars["nok_rate"] == 0.0
     assert cars["jph"] == pytest.approx(159 / (79 * 90 / 3600))  # the rate between the first and last capture
-    assert [(t["hour"], t["cars"]) for t in doc["trend"]] == [("2026-04-06T06:00:00.000Z", 80),
-                                                              ("2026-04-06T07:00:00.000Z", 80)]
-    assert doc["trend"][0]["gap_s_median"] == 0.0  # the two series' cars are captured side by side
+    assert [(t["hour"], t["cars"]) for t in trend] == [("2026-04-06T06:00:00.000Z", 80), ("2026-04-06T07:00:00.000Z", 80)]
+    assert trend[0]["gap_s_median"] == 0.0  # the two series' cars are captured side by side
     # the same selection on the SPC page states the same Cpk
     spc = client.get("/api/v1/spc/OVW/FL", params=window, headers=bearer(tokens["viewer"])).json()
     assert spc["capability"]["cpk"]["value"] == cells["FL"]["cpk"]
+
+
+def test_a_series_without_variation_has_no_limits_and_no_cpk(service_settings, client, tokens):
+    insert_series(service_settings.sqlalchemy_url, "FLAT", "FL", [350.2] * 5, OVERVIEW_START, step_s=60.0)
+    h = bearer(tokens["viewer"])
+    chart = client.get("/api/v1/spc/FLAT/FL", headers=h)
+    assert chart.status_code == 422 and chart.json()["code"] == "no_variation"
+    freeze = client.post("/api/v1/spc/FLAT/FL/baseline", json={"chart": "imr", "reason": "flat data"},
+                         headers=bearer(tokens["engineer"]))
+    assert freeze.status_code == 422 and freeze.json()["code"] == "no_variation"
+    doc = client.get("/api/v1/overview", params={"from": "2026-04-06T06:00:00Z", "to": "2026-04-06T09:00:00Z"},
+                     headers=h).json()
+    cell = next(c for c in doc["cells"] if (c["model"], c["position"]) == ("FLAT", "FL"))
+    assert cell["wheels"] == 5 and cell["cpk"] is None
 
 
 def test_overview_filters_and_errors(client, tokens, overview_series):

@@ -42,8 +42,8 @@ def _cell(db: Session, model: str, position: str, station: str | None, from_, to
             "rejected": rejected, "nok_rate": nok / (ok + nok) if ok + nok else None,
             "cpk": None, "ppk": None, "mean": None}
     series = load_series(db, model, position, station, from_, to)
-    if len(series.values) >= 2:
-        cap = individuals_capability(db, model, position, station, series)
+    cap = individuals_capability(db, model, position, station, series) if len(series.values) >= 2 else None
+    if cap is not None:
         cell.update(cpk=cap["cpk"]["value"], ppk=cap["ppk"]["value"], mean=cap["center"])
     return cell
 

@@ -168,14 +168,23 @@ def _estimate(series: Series, chart: str, subgroup: str | None) -> tuple[ChartLi
         raise APIError(422, "not_enough_data", str(exc), "subgroup" if "group" in str(exc) else None) from None
 
 
+def _require_variation(limits: ChartLimits, n: int) -> None:
+    if not limits.sigma > 0:
+        raise APIError(422, "no_variation", f"the {n} heights of this selection do not vary: no control limits or "
+                       "capability to state")
+
+
 def _limits_in_force(frozen: SpcBaseline | None, estimated: ChartLimits) -> ChartLimits:
     return ChartLimits(frozen.center, frozen.sigma, frozen.dispersion_center, frozen.points) if frozen else estimated
 
 
 def individuals_capability(db: Session, model: str, position: str, station: str | None, series: Series) -> dict:
-    """Capability of a series as its I-MR chart on the SPC page states it (frozen limits when there are)."""
+    """Capability of a series as its I-MR chart on the SPC page states it (frozen limits when there
+    are); None when the heights do not vary (the SPC page answers no_variation)."""
     frozen = _active_baseline(db, model, position, station, "imr", None)
     limits = _limits_in_force(frozen, estimate_imr(series.values))
+    if not limits.sigma > 0:
+        return None
     return capability(series.values, series.nominal - series.tolerance, series.nominal + series.tolerance,
                       limits.sigma, center=limits.center if frozen else None)
 
@@ -216,6 +225,7 @@ def spc_chart(
     frozen = _active_baseline(db, model, position, station, base, subgroup)
     estimated, groups = _estimate(series, base, subgroup)
     limits = _limits_in_force(frozen, estimated)
+    _require_variation(limits, len(series.values))
     times = series.epoch_ms
     if groups is None:
         means, sizes, point_times = series.values, np.ones(len(series.values)), times
@@ -273,6 +283,7 @@ def freeze_baseline(model: str, position: str, body: BaselineIn,
     if len(series.values) < 2:
         raise APIError(422, "not_enough_data", f"fewer than 2 stored heights for {model}/{position} in the window")
     limits, _ = _estimate(series, body.chart, body.subgroup)
+    _require_variation(limits, len(series.values))
     row = SpcBaseline(model_code=model, position=position, station_id=body.station, chart=body.chart,
                       subgroup=body.subgroup, center=limits.center, sigma=limits.sigma,
                       dispersion_center=limits.dispersion_center, points=limits.points, window_from=window[0],
