@@ -176,3 +176,22 @@ def test_viewer_sees_no_edit_controls_and_an_engineer_edit_makes_a_version(chrom
     page.wait_for_selector("form[data-camera=FL] button[type=submit]")
     page.screenshot(path=str(SHOTS / "stations.png"), full_page=True)
     assert not viewer.js_errors and not page.js_errors
+
+
+def test_gauge_study_report_states_the_api_figures(chromium, api_server, service_settings, tokens):
+    rng = np.random.default_rng(3)
+    for k, station in enumerate(("DG-1", "DG-2")):  # 4 cars x 2 stations x 2 repeats
+        insert_series(service_settings.sqlalchemy_url, "DGRR", "RL", 350.0 + rng.normal(0, 0.2, 8), SPC_START,
+                      step_s=60.0, station=station, vins=[f"DGRRCAR{p}" for p in range(4)] * 2)
+    type1 = api(api_server, tokens, "/spc/DGRR/RL/gauge", vin="DGRRCAR1", reference=350.0)
+    grr = api(api_server, tokens, "/spc/DGRR/RL/gage-rr", by="station")
+    page = open_as(chromium, api_server, tokens, "viewer",
+                   "gauge?model=DGRR&position=RL&vin=DGRRCAR1&reference=350&by=station")
+    page.wait_for_selector("#gage-rr")
+    for stat in ("cg", "cgk"):
+        assert shown(page, f"#type1 [data-stat={stat}]") == [(type1[stat], f"{type1[stat]:.2f}")]
+    value, text = shown(page, "#gage-rr tr[data-component=gage_rr]")[-1]  # % of tolerance, the verdict's figure
+    assert value == grr["percent_tolerance"]["gage_rr"] and text == f"{value:.2f}"
+    assert grr["verdict"] in page.inner_text("#gage-rr")
+    page.screenshot(path=str(SHOTS / "gauge.png"), full_page=True)
+    assert not page.js_errors
