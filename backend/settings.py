@@ -29,6 +29,8 @@ class Settings(BaseSettings):
     webhook_max_attempts: int = Field(default=8, ge=1)
     webhook_backoff_s: float = Field(default=5.0, gt=0)  # attempt n waits backoff * 2**(n-1)
     session_hours: float = 12.0
+    # live event stream: a comment this often keeps proxies from closing it, and the token is checked again
+    stream_heartbeat_s: float = Field(default=15.0, gt=0)
 
     @property
     def sqlalchemy_url(self) -> str:

@@ -184,14 +184,14 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
-def start_api(settings: Settings, log_path: Path) -> tuple[subprocess.Popen, str]:
+def start_api(settings: Settings, log_path: Path, env: dict[str, str] | None = None) -> tuple[subprocess.Popen, str]:
     """A real `wheelarch serve` on a free port (what browsers and streaming clients need); waits until ready."""
     import httpx
 
     port = free_port()
     log = open(log_path, "wb")
     proc = subprocess.Popen([sys.executable, "-m", "wheelarch.cli", "serve", "--port", str(port)],
-                            env=service_env(settings), cwd=REPO, stdout=log, stderr=subprocess.STDOUT)
+                            env={**service_env(settings), **(env or {})}, cwd=REPO, stdout=log, stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}"
 
     def ready():

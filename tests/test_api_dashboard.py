@@ -277,7 +277,7 @@ def test_stream_on_sqlite(tmp_path):
     creds = prepare_database(settings)
     engine = make_engine(settings.sqlalchemy_url)
     sessions = make_sessionmaker(engine)
-    proc, url = start_api(settings, tmp_path / "api.log")
+    proc, url = start_api(settings, tmp_path / "api.log", env={"WHEELARCH_STREAM_HEARTBEAT_S": "0.5"})
     try:
         token = httpx.post(f"{url}/api/v1/auth/login", json=creds["admin"]).json()["token"]
         first = add_event(sessions, None)
@@ -286,6 +286,10 @@ def test_stream_on_sqlite(tmp_path):
             assert stream.next()["id"] == first
             second = add_event(sessions, None)
             assert stream.until(second)["event"] == "inspection.completed"
+            # logged out elsewhere: the open stream ends at its next heartbeat
+            assert httpx.post(f"{url}/api/v1/auth/logout", headers=bearer(token)).status_code == 204
+            with pytest.raises(AssertionError, match="the stream ended"):
+                stream.next()
     finally:
         stop_process(proc)
         engine.dispose()

@@ -11,7 +11,7 @@ import cv2
 from fastapi import APIRouter, Depends, Header, Query, Request, Response
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import JSONResponse
-from sqlalchemy import and_, or_, select
+from sqlalchemy import and_, func, or_, select
 from sqlalchemy.orm import Session, selectinload
 
 from backend.api.deps import allow, get_db
@@ -149,7 +149,7 @@ def list_inspections(
 ):
     q = select(Inspection)
     if vin_contains:
-        q = q.where(Inspection.vin.contains(vin_contains.upper(), autoescape=True))
+        q = q.where(func.upper(Inspection.vin).contains(vin_contains.upper(), autoescape=True))
     for column, value in ((Inspection.vin, vin), (Inspection.model_code, model), (Inspection.station_id, station),
                           (Inspection.status, status), (Inspection.verdict, verdict)):
         if value is not None:

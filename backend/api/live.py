@@ -16,10 +16,11 @@ import orjson
 from fastapi import APIRouter, Depends, Header, Query, Request
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import StreamingResponse
+from fastapi.security import HTTPAuthorizationCredentials
 from sqlalchemy import func, select
 from sqlalchemy.orm import selectinload, sessionmaker
 
-from backend.api.deps import allow
+from backend.api.deps import allow, bearer, principal_for_token
 from backend.errors import APIError
 from backend.models import Event, Inspection, WheelResult
 from backend.principal import Principal
@@ -29,7 +30,6 @@ from backend.security import READ
 router = APIRouter(prefix="/api/v1", tags=["inspections"])
 
 POLL_S = 0.2
-HEARTBEAT_S = 15.0
 BATCH = 200
 # An id is taken at insert and becomes visible at commit, so with several workers a smaller id can
 # appear after a larger one. A gap in the ids is looked at again for this long before it counts
@@ -128,6 +128,12 @@ class EventFeed:
         self.delivered = {i for i in self.delivered if i > self.position}
 
 
+def still_allowed(sessions: sessionmaker, token: str) -> bool:
+    with sessions() as db:
+        principal = principal_for_token(db, token)
+        return principal is not None and principal.role in READ
+
+
 def feed_for(request: Request) -> EventFeed:
     state = request.app.state
     if getattr(state, "event_feed", None) is None:
@@ -143,6 +149,7 @@ def sse(ev: dict) -> bytes:
             responses={200: {"content": {"text/event-stream": {}}}})
 async def event_stream(
     request: Request, _: Annotated[Principal, Depends(allow(READ))],
+    creds: Annotated[HTTPAuthorizationCredentials, Depends(bearer)],
     last_event_id: Annotated[str | None, Header(alias="Last-Event-ID")] = None,
     after: Annotated[int | None, Query(ge=0, description="start after this event id (else Last-Event-ID, else now)")] = None,
 ):
@@ -155,6 +162,7 @@ async def event_stream(
         except ValueError:
             raise APIError(422, "invalid_field", "Last-Event-ID is not an event id", "Last-Event-ID") from None
     feed = feed_for(request)
+    heartbeat_s = request.app.state.settings.stream_heartbeat_s
     queue, position = await feed.subscribe()
     start = position if after is None else after
 
@@ -173,9 +181,11 @@ async def event_stream(
                 cursor = backlog[-1]["id"]
             while True:
                 try:
-                    ev = await asyncio.wait_for(queue.get(), timeout=HEARTBEAT_S)
+                    ev = await asyncio.wait_for(queue.get(), timeout=heartbeat_s)
                 except TimeoutError:
-                    if queue in feed.dropped:
+                    # a stream outlives its token's check: ask again (revoked, expired, user disabled)
+                    if queue in feed.dropped or not await run_in_threadpool(still_allowed, feed.sessions,
+                                                                             creds.credentials):
                         return
                     yield b": keep-alive\n\n"
                     continue
