@@ -5,7 +5,7 @@ VIN search, and the dashboard's own files (Plotly from the installed package).""
 from __future__ import annotations
 
 import json
-from datetime import UTC, datetime, timedelta
+from datetime import datetime, timedelta
 
 import httpx
 import numpy as np

@@ -17,7 +17,7 @@ from fastapi import APIRouter, Depends, Header, Query, Request
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import StreamingResponse
 from fastapi.security import HTTPAuthorizationCredentials
-from sqlalchemy import func, select
+from sqlalchemy import func, or_, select
 from sqlalchemy.orm import selectinload, sessionmaker
 
 from backend.api.deps import allow, bearer, principal_for_token
@@ -38,9 +38,11 @@ HOLE_WAIT_S = 10.0
 RETRY_MS = 2000
 
 
-def new_event_ids(sessions: sessionmaker, after: int, limit: int = BATCH) -> list[int]:
+def new_event_ids(sessions: sessionmaker, after: int, awaited: list[int]) -> list[int]:
+    """Ids after `after` (at most BATCH), and those of `awaited` that have appeared meanwhile."""
     with sessions() as db:
-        return list(db.scalars(select(Event.id).where(Event.id > after).order_by(Event.id).limit(limit)))
+        where = or_(Event.id > after, Event.id.in_(awaited)) if awaited else Event.id > after
+        return list(db.scalars(select(Event.id).where(where).order_by(Event.id).limit(BATCH + len(awaited))))
 
 
 def read_events(sessions: sessionmaker, after: int | None = None, ids: list[int] | None = None,
@@ -79,17 +81,19 @@ class EventFeed:
         self.delivered: set[int] = set()  # ids above the position already handed out
         self.holes: dict[int, float] = {}  # ids above the position not seen yet -> since when
         self.task: asyncio.Task | None = None
+        self.starting = asyncio.Lock()  # two first listeners at once start one poller
 
     async def subscribe(self) -> tuple[asyncio.Queue, int]:
         """A new listener and the position after which the feed hands it events."""
-        if self.task is None or self.task.done():
-            # not polling (nobody listened): start from now, not from where the last listener left
-            self.position = await run_in_threadpool(latest_event_id, self.sessions)
-            self.delivered, self.holes = set(), {}
-            self.task = asyncio.create_task(self._run())
-        queue: asyncio.Queue = asyncio.Queue(maxsize=10_000)
-        self.listeners.add(queue)
-        return queue, self.position
+        async with self.starting:
+            if self.task is None or self.task.done():
+                # not polling (nobody listened): start from now, not from where the last listener left
+                self.position = await run_in_threadpool(latest_event_id, self.sessions)
+                self.delivered, self.holes = set(), {}
+                self.task = asyncio.create_task(self._run())
+            queue: asyncio.Queue = asyncio.Queue(maxsize=10_000)
+            self.listeners.add(queue)
+            return queue, self.position
 
     def unsubscribe(self, queue: asyncio.Queue) -> None:
         self.listeners.discard(queue)
@@ -98,9 +102,9 @@ class EventFeed:
     async def _run(self) -> None:
         while self.listeners:
             try:
-                ids = await run_in_threadpool(new_event_ids, self.sessions, self.position)
-                fresh = [i for i in ids if i not in self.delivered]
-                events = await run_in_threadpool(read_events, self.sessions, None, fresh) if fresh else []
+                top = max(self.delivered, default=self.position)
+                ids = await run_in_threadpool(new_event_ids, self.sessions, top, sorted(self.holes))
+                events = await run_in_threadpool(read_events, self.sessions, None, ids) if ids else []
             except Exception:  # the database briefly away: listeners keep their connections, polling goes on
                 await asyncio.sleep(1.0)
                 continue
