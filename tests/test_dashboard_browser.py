@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from datetime import datetime
 
+import cv2
 import httpx
 import numpy as np
 import pytest
@@ -70,6 +71,9 @@ def test_live_view_updates_when_a_car_is_stored(chromium, api_server, service_se
     worker = start_worker(service_settings, tmp_path / "worker.log")
     try:
         data, files = car_form(twin_car, vin="WTWINBROWSER0001")
+        # the RR camera saw nothing (a black frame): that wheel is rejected with a reason, the others measured
+        ok, black = cv2.imencode(".png", np.zeros((1536, 2048), np.uint8))
+        files = [f for f in files if f[0] != "RR"] + [("RR", ("black.png", black.tobytes(), "image/png"))]
         posted = httpx.post(f"{api_server}/api/v1/inspections", data=data, files=files,
                             headers=bearer(tokens["station"]), timeout=60).json()
         # the worker may first measure cars that earlier tests left queued
@@ -78,7 +82,13 @@ def test_live_view_updates_when_a_car_is_stored(chromium, api_server, service_se
         assert stop_process(worker) == 0
     insp = api(api_server, tokens, f"/inspections/{posted['id']}")
     assert insp["status"] == "done"
-    for w in insp["wheels"]:
+    wheels = {w["position"]: w for w in insp["wheels"]}
+    rejected = wheels.pop("RR")
+    assert rejected["status"] == "rejected" and rejected["reason"]
+    assert page.inner_text(".tile[data-position='RR'] [data-field=verdict]") == "REJECTED"
+    assert page.inner_text(".tile[data-position='RR'] [data-field=reason]").startswith(rejected["reason"])
+    assert page.inner_text(".tile[data-position='RR'] [data-field=height]") == "—"
+    for w in wheels.values():
         tile = f".tile[data-position='{w['position']}']"
         height = shown(page, f"{tile} [data-field=height]")
         assert height == [(w["arch_height_mm"], f"{w['arch_height_mm']:.3f}")]
