@@ -186,7 +186,7 @@ def run_embedded(host: str, port: int, jph: float, data_dir: Path) -> int:
         _stop(procs)
         return 1
     procs.append(subprocess.Popen(exe + ["line", "--url", url, "--jph", str(jph), "--key", creds["line_key"]], env=env))
-    typer.echo(f"\nwheelarch is running at {url}  (API docs {url}/docs)\n"
+    typer.echo(f"\nwheelarch is running at {url}  (dashboard {url}/ui/, API docs {url}/docs)\n"
                f"admin user: admin  password: {creds['admin']['password']}  (also in {data_dir / 'credentials.json'})\n"
                f"a simulated line posts twin cars at {jph:g} JPH; Ctrl-C stops everything\n")
     stop = {"now": False}

@@ -37,6 +37,9 @@ export function field(label, control) {
 }
 
 export function zoom(src) {
-  const overlay = h("div", { class: "zoom", onclick: () => overlay.remove() }, h("img", { src, alt: "zoomed frame" }));
+  const close = () => { overlay.remove(); document.removeEventListener("keydown", onKey); };
+  const onKey = (ev) => { if (ev.key === "Escape") close(); };
+  const overlay = h("div", { class: "zoom", onclick: close, title: "click or Esc to close" }, h("img", { src, alt: "zoomed frame" }));
+  document.addEventListener("keydown", onKey);
   document.body.append(overlay);
 }
