@@ -37,7 +37,7 @@ async function typeOne(out, p) {
     { x, y: flat(doc.reference), name: "reference", mode: "lines", line: { color: COLORS.center } },
     { x, y: flat(doc.band[1]), name: "reference ± K·T/2", mode: "lines", line: { color: COLORS.spec, dash: "dash" } },
     { x, y: flat(doc.band[0]), showlegend: false, mode: "lines", line: { color: COLORS.spec, dash: "dash" } },
-  ], { title: { text: "Run chart", x: 0.01 }, xaxis: { title: { text: "measurement" }, tickformat: "d" }, yaxis: { title: { text: "mm" } } });
+  ], { title: { text: "Run chart", x: 0.01 }, xaxis: { title: { text: "measurement" }, dtick: 1 }, yaxis: { title: { text: "mm" } } });
 }
 
 async function gageRR(out, p) {
