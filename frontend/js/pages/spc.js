@@ -163,6 +163,12 @@ export async function render(root, { params, me }) {
     h("button", { class: "primary", type: "submit" }, "Show"));
   const out = h("div", { class: "stack", style: "margin-top:16px" });
   clear(root, h("h1", {}, "Statistical process control"), form, out);
+  // X-bar charts need subgroups, an individuals chart takes none: keep the two selects consistent
+  form.elements.chart.addEventListener("change", () => {
+    const chart = form.elements.chart.value;
+    if (chart.startsWith("xbar") && !form.elements.subgroup.value) form.elements.subgroup.value = "5";
+    if (chart === "imr") form.elements.subgroup.value = "";
+  });
 
   async function show() {
     clear(out, h("p", { class: "muted" }, "loading …"));
