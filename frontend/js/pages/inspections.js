@@ -65,9 +65,10 @@ async function detailPage(root, id) {
   const wheels = Object.fromEntries(insp.wheels.map((w) => [w.position, w]));
   const figures = POSITIONS.filter((p) => wheels[p]).map((p) => {
     const w = wheels[p];
-    const img = h("img", { alt: `annotated frame ${p}` });
+    const img = h("img", { alt: "" });
     const path = `/inspections/${insp.id}/frames/${p}/annotated`;
-    imageUrl(path, { width: 1024 }).then((url) => { img.src = url; }).catch((err) => img.replaceWith(errorBox(err)));
+    imageUrl(path, { width: 1024 }).then((url) => { img.src = url; img.alt = `annotated frame ${p}`; })
+      .catch((err) => img.replaceWith(errorBox(err)));
     img.addEventListener("click", () => imageUrl(path).then(zoom));
     return h("figure", { dataset: { position: p } }, img, h("figcaption", {}, h("b", {}, p),
       w.status === "ok" ? h("span", {}, num(w.arch_height_mm, 3, { unit: "mm" }), h("span", { class: "muted" }, "  ·  Δ "),

@@ -21,9 +21,11 @@ function wheelVerdict(w) {
 
 function tile(insp, w) {
   const verdict = wheelVerdict(w);
-  const thumb = h("img", { class: "thumb", alt: `annotated frame ${w.position}`, title: "click to zoom" });
+  // no alt text while loading (Chromium would draw a broken-image box); named once it is there
+  const thumb = h("img", { class: "thumb", alt: "", title: "click to zoom" });
   const base = `/inspections/${insp.id}/frames/${w.position}/annotated`;
-  imageUrl(base, { width: 480 }).then((url) => { thumb.src = url; }).catch(() => { thumb.alt = "frame not available"; });
+  imageUrl(base, { width: 480 }).then((url) => { thumb.src = url; thumb.alt = `annotated frame ${w.position}`; })
+    .catch(() => { thumb.alt = "frame not available"; });
   thumb.addEventListener("click", () => imageUrl(base).then(zoom).catch(() => {}));
   const rim = h("dd", { "data-field": "rim" }, "…");
   recipe(insp.model, insp.recipe_version).then((r) => {
