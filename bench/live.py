@@ -142,7 +142,7 @@ def _poll_s() -> float:
 
 
 def format_live(report: dict) -> str:
-    return (f"live view, stored -> shown in headless Chromium, PostgreSQL, {report['measured']} of {report['cars']} cars, "
-            f"{report['cpu_count']} cores (event poll every {report['poll_s']:g} s)\n"
+    return (f"live view, stored -> shown in headless Chromium, PostgreSQL, {report['measured']} of "
+            f"{report['cars']} cars, {report['cpu_count']} cores (event poll every {report['poll_s']:g} s)\n"
             f"  median {report['median_s']:.3f} s, p95 {report['p95_s']:.3f} s, max {report['max_s']:.3f} s, "
             f"min {report['min_s']:.3f} s")

@@ -252,8 +252,11 @@ def test_stream_delivers_stored_events_and_resumes_after_last_event_id(api_serve
     with Stream(api_server, tokens["viewer"], params={"after": stored - 1}) as stream:
         assert stream.next()["id"] == stored - 1
         assert stream.next()["id"] == stored
-    assert httpx.get(f"{api_server}/api/v1/events/stream", headers={"Last-Event-ID": "x", **bearer(tokens["viewer"])},
-                     timeout=10).status_code == 422
+    for bad in ({"headers": {"Last-Event-ID": "x"}}, {"headers": {"Last-Event-ID": str(2**64)}},
+                {"params": {"after": 2**64}}):
+        resp = httpx.get(f"{api_server}/api/v1/events/stream", headers={**bad.get("headers", {}), **bearer(tokens["viewer"])},
+                         params=bad.get("params"), timeout=10)
+        assert resp.status_code == 422 and resp.json()["code"] == "invalid_field", bad
     assert httpx.get(f"{api_server}/api/v1/events/stream", timeout=10).status_code == 401
 
 

@@ -36,6 +36,7 @@ BATCH = 200
 # as a rolled-back transaction.
 HOLE_WAIT_S = 10.0
 RETRY_MS = 2000
+MAX_ID = 2**63 - 1  # what SQLite and PostgreSQL can compare an id with (a larger one is no event id)
 
 
 def new_event_ids(sessions: sessionmaker, after: int, awaited: list[int]) -> list[int]:
@@ -155,7 +156,8 @@ async def event_stream(
     request: Request, _: Annotated[Principal, Depends(allow(READ))],
     creds: Annotated[HTTPAuthorizationCredentials, Depends(bearer)],
     last_event_id: Annotated[str | None, Header(alias="Last-Event-ID")] = None,
-    after: Annotated[int | None, Query(ge=0, description="start after this event id (else Last-Event-ID, else now)")] = None,
+    after: Annotated[int | None, Query(ge=0, le=MAX_ID,
+                                       description="start after this event id (else Last-Event-ID, else now)")] = None,
 ):
     """Each event is `id`, `event` (inspection.completed | inspection.failed) and `data`: the event as
     GET /events gives it plus `inspection`, the stored inspection. The first message, `hello`,
@@ -164,7 +166,9 @@ async def event_stream(
         try:
             after = int(last_event_id)
         except ValueError:
-            raise APIError(422, "invalid_field", "Last-Event-ID is not an event id", "Last-Event-ID") from None
+            after = -1
+        if not 0 <= after <= MAX_ID:
+            raise APIError(422, "invalid_field", "Last-Event-ID is not an event id", "Last-Event-ID")
     feed = feed_for(request)
     heartbeat_s = request.app.state.settings.stream_heartbeat_s
     queue, position = await feed.subscribe()
