@@ -56,20 +56,26 @@ def pg_database():
 
 @pytest.fixture(scope="session")
 def service_settings(pg_database, tmp_path_factory) -> Settings:
-    from backend.db import make_engine, make_sessionmaker
-    from backend.migrate import upgrade
-    from backend.seed import save_credentials, seed_twin
-
     settings = Settings(data_dir=tmp_path_factory.mktemp("service"), database_url=pg_database, broker_url=REDIS_URL,
                         queue_prefix=f"wheelarch-test-{uuid.uuid4().hex[:8]}", webhook_backoff_s=0.2,
                         webhook_max_attempts=4, max_upload_bytes=24 * 1024 * 1024)
+    prepare_database(settings)
+    yield settings
+    delete_queues(settings)
+
+
+def prepare_database(settings: Settings) -> dict:
+    """Migrate and seed the settings' database; the credentials (also in its data_dir)."""
+    from backend.db import make_engine, make_sessionmaker
+    from backend.migrate import upgrade
+    from backend.seed import read_credentials, save_credentials, seed_twin
+
     upgrade(settings.sqlalchemy_url)
     engine = make_engine(settings.sqlalchemy_url)
     with make_sessionmaker(engine)() as db:
         save_credentials(settings.data_dir, seed_twin(db))
     engine.dispose()
-    yield settings
-    delete_queues(settings)
+    return read_credentials(settings.data_dir)
 
 
 @pytest.fixture(scope="session")
@@ -168,3 +174,41 @@ def stop_process(proc: subprocess.Popen) -> int:
         proc.kill()
         return proc.wait()
 
+
+
+def free_port() -> int:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def start_api(settings: Settings, log_path: Path, env: dict[str, str] | None = None) -> tuple[subprocess.Popen, str]:
+    """A real `wheelarch serve` on a free port (what browsers and streaming clients need); waits until ready."""
+    import httpx
+
+    port = free_port()
+    log = open(log_path, "wb")
+    proc = subprocess.Popen([sys.executable, "-m", "wheelarch.cli", "serve", "--port", str(port)],
+                            env={**service_env(settings), **(env or {})}, cwd=REPO, stdout=log, stderr=subprocess.STDOUT)
+    url = f"http://127.0.0.1:{port}"
+
+    def ready():
+        if proc.poll() is not None:
+            raise AssertionError(f"the API exited: {log_path.read_text()[-2000:]}")
+        try:
+            return httpx.get(f"{url}/healthz", timeout=2).status_code == 200
+        except httpx.HTTPError:
+            return False
+
+    wait_for(ready, timeout_s=60, what="the API to start")
+    return proc, url
+
+
+@pytest.fixture(scope="session")
+def api_server(service_settings, tmp_path_factory):
+    """The service API as its own process on the session's PostgreSQL database: its URL."""
+    proc, url = start_api(service_settings, tmp_path_factory.mktemp("api") / "api.log")
+    yield url
+    stop_process(proc)
