@@ -1,4 +1,4 @@
-"""Service commands of `wheelarch`: serve, worker, line, and db upgrade|downgrade|seed."""
+"""Service commands of `wheelarch`: serve, worker, line simulate, and db upgrade|downgrade|seed."""
 
 from __future__ import annotations
 
@@ -127,24 +127,56 @@ def worker(
     app.worker_main(argv)
 
 
-def line(
+line_app = typer.Typer(no_args_is_help=True)
+
+
+@line_app.command("simulate")
+def line_simulate(
     url: Annotated[str, typer.Option("--url")] = "http://127.0.0.1:8000",
-    key: Annotated[str | None, typer.Option("--key", envvar="WHEELARCH_LINE_KEY", help="a station API key")] = None,
-    station: Annotated[str, typer.Option("--station")] = "TWIN-1",
-    jph: Annotated[float, typer.Option("--jph", min=0.1)] = 60.0,
-    cars: Annotated[int | None, typer.Option("--cars", min=1, help="stop after this many (default: run on)")] = None,
-    models: Annotated[str | None, typer.Option("--models", help="e.g. A,D,F (default all seven)")] = None,
+    key: Annotated[str | None, typer.Option("--key", envvar="WHEELARCH_LINE_KEY", help="TWIN-1's station key")] = None,
+    jph: Annotated[float, typer.Option("--jph", min=0.1, help="cars per hour at each station")] = 60.0,
+    stations: Annotated[int, typer.Option("--stations", min=1, help="stations TWIN-1..N, each with its agent")] = 1,
+    duration: Annotated[float | None, typer.Option("--duration", min=0, help="seconds of cars (default: run on)")] = None,
+    spool: Annotated[Path, typer.Option("--spool", help="the agents' spools, one folder per station")] = Path("spool"),
+    bad_frames: Annotated[float, typer.Option("--bad-frames", min=0, max=1, help="share of cars with a dark wheel")] = 0.05,
+    seed: Annotated[int, typer.Option("--seed")] = 0,
+    admin_password: Annotated[str | None, typer.Option("--admin-password", envvar="WHEELARCH_ADMIN_PASSWORD",
+                                                       help="registers TWIN-2..N (default: credentials.json)")] = None,
+    json_out: Annotated[Path | None, typer.Option("--json", help="write the counts here")] = None,
 ) -> None:
-    """A simulated line: twin cars posted to the API at JPH cars per hour."""
-    from backend.line import render_line_set, run_line, twin_cars
+    """A simulated line: twin cars (models A-G at random) at JPH per station, through capture agents."""
+    import json
+
+    import httpx
+
+    from backend.line import ensure_stations, simulate
     from backend.seed import read_credentials
 
-    key = key or read_credentials(_settings().data_dir).get("line_key")
+    creds = read_credentials(_settings().data_dir)
+    key = key or creds.get("line_key")
     if not key:
-        fail("line needs a station key (--key or WHEELARCH_LINE_KEY)")
-    truth = render_line_set(models.split(",") if models else None)
-    for _ in run_line(url, key, station, twin_cars(truth), jph, cars, echo=lambda m: typer.echo(m)):
-        pass
+        fail("line simulate needs TWIN-1's station key (--key or WHEELARCH_LINE_KEY)")
+    keys = {"TWIN-1": key}
+    if stations > 1:
+        password = admin_password or creds.get("admin", {}).get("password")
+        if not password:
+            fail("--stations > 1 registers stations: give --admin-password (or run where credentials.json is)")
+        with httpx.Client(base_url=url, timeout=30) as client:
+            token = client.post("/api/v1/auth/login", json={"username": "admin", "password": password})
+            if token.status_code != 200:
+                fail(f"{url}: admin login failed ({token.status_code} {token.text[:200]})")
+            client.headers["Authorization"] = f"Bearer {token.json()['token']}"
+            keys = ensure_stations(client, stations, key)
+    signal.signal(signal.SIGTERM, signal.default_int_handler)  # stopped like Ctrl-C: the agents finish cleanly
+    try:
+        report = simulate(url, keys, jph, float("inf") if duration is None else duration, spool, seed=seed,
+                          bad_fraction=bad_frames, echo=typer.echo)
+    except KeyboardInterrupt:
+        return
+    typer.echo(f"line: triggered {report['triggered']}, sent {report['sent']} (repeats {report['repeats']}), "
+               f"refused {report['rejected']}, left in the spools {report['spooled']}")
+    if json_out is not None:
+        json_out.write_text(json.dumps(report, indent=2) + "\n")
 
 
 def _wait_ready(url: str, procs: list[subprocess.Popen], timeout_s: float = 60.0) -> bool:
@@ -185,7 +217,8 @@ def run_embedded(host: str, port: int, jph: float, data_dir: Path) -> int:
         typer.echo("wheelarch: the API or the worker did not come up", err=True)
         _stop(procs)
         return 1
-    procs.append(subprocess.Popen(exe + ["line", "--url", url, "--jph", str(jph), "--key", creds["line_key"]], env=env))
+    procs.append(subprocess.Popen(exe + ["line", "simulate", "--url", url, "--jph", str(jph), "--key", creds["line_key"],
+                                         "--spool", str(data_dir / "spool")], env=env))
     typer.echo(f"\nwheelarch is running at {url}  (API docs {url}/docs)\n"
                f"admin user: admin  password: {creds['admin']['password']}  (also in {data_dir / 'credentials.json'})\n"
                f"a simulated line posts twin cars at {jph:g} JPH; Ctrl-C stops everything\n")

@@ -1,16 +1,16 @@
-"""A simulated production line: twin cars posted to the API at a given rate (jobs per hour).
+"""A simulated production line: twin cars at the stations' capture agents at a given rate (JPH).
 
-Frames come from one rendered twin set (cached under .cache/sim/), reused car after car; rendering
-costs about 2 s of CPU per frame, so it never happens per car.
+Frames come from one rendered twin set (cached under .cache/sim/, or WHEELARCH_CACHE_DIR), reused
+car after car; rendering costs about 2 s of CPU per frame, so it never happens per car. Each
+station is a capture agent (backend/capture/) with the twin as its cameras and its own spool; the
+line is the PLC that triggers it when a car stands there.
 """
 
 from __future__ import annotations
 
-import itertools
-import json
 import random
+import threading
 import time
-from collections.abc import Iterator
 from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
@@ -74,26 +74,77 @@ def post_car(client: httpx.Client, car: TwinCar, station: str, vin: str, idempot
     return resp.json()
 
 
-def run_line(base_url: str, key: str, station: str, cars: list[TwinCar], jph: float, limit: int | None = None,
-             seed: int = LINE_SEED, echo=print) -> Iterator[dict]:
-    """Post a car every 3600/jph seconds (a retry keeps its Idempotency-Key, so no car is posted twice)."""
+def ensure_stations(client: httpx.Client, count: int, first_key: str, template: str = "TWIN-1") -> dict[str, str]:
+    """Station id -> station key for TWIN-1..TWIN-count: the others are registered like TWIN-1
+    (same cameras) with a key of their own. `client` is logged in as an admin."""
+    keys = {template: first_key}
+    if count == 1:
+        return keys
+    doc = client.get(f"/api/v1/stations/{template}/export").raise_for_status().json()
+    known = {s["station_id"] for s in client.get("/api/v1/stations").raise_for_status().json()["items"]}
+    for n in range(2, count + 1):
+        station = f"TWIN-{n}"
+        if station not in known:
+            client.post("/api/v1/stations/import", json={**doc, "station_id": station}).raise_for_status()
+        answer = client.post("/api/v1/api-keys", json={"name": f"line-{station}-{time.time_ns()}", "role": "station",
+                                                         "station_id": station}).raise_for_status().json()
+        keys[station] = answer["key"]
+    return keys
+
+
+def simulate(url: str, keys: dict[str, str], jph: float, duration_s: float, spool_root: Path, seed: int = LINE_SEED,
+             bad_fraction: float = 0.05, drain_s: float = 120.0, echo=print) -> dict:
+    """Every station gets a car each 3600/jph s for duration_s (models A-G at random, a twin car of
+    that model, a fraction with every shot of one wheel dark); then waits up to drain_s for the
+    spools to empty. Returns the counts per station and in all."""
+    from backend.capture.agent import Agent
+    from backend.capture.sources import CaptureError, TwinSource, Trigger
+    from backend.capture.spool import Spool
+    from sim.camera import TwinCamera
+
+    camera = TwinCamera(seed=seed)
+    camera.truth_path()  # render (or find) the set before the clock starts
     rng = random.Random(seed)
-    interval = 3600.0 / jph
-    with httpx.Client(base_url=base_url, headers={"Authorization": f"Bearer {key}"}, timeout=60) as client:
-        next_at = time.monotonic()
-        for n, car in enumerate(itertools.islice(itertools.cycle(cars), limit)):
+    agents = {station: Agent(station, TwinSource(camera, list(POSITIONS), seed=seed + n), Spool(spool_root / station),
+                             url, key, echo=echo) for n, (station, key) in enumerate(keys.items())}
+    triggered = {station: 0 for station in agents}
+    for agent in agents.values():
+        agent.start()
+    stop = threading.Event()
+
+    def station_line(station: str, agent: Agent, offset_s: float) -> None:
+        interval = 3600.0 / jph
+        next_at = time.monotonic() + offset_s
+        end = time.monotonic() + duration_s
+        while not stop.is_set() and next_at < end:
+            stop.wait(max(0.0, next_at - time.monotonic()))
+            model, index = rng.choice(camera.cars())
             vin = twin_vin(rng)
-            key_for_car, captured_at = f"line-{vin}", datetime.now(UTC)
-            for attempt in range(5):
-                try:
-                    answer = post_car(client, car, station, vin, key_for_car, captured_at)
-                    break
-                except (httpx.HTTPError, RuntimeError) as exc:
-                    echo(f"line: car {n + 1} ({vin}) try {attempt + 1} failed: {exc}")
-                    time.sleep(2.0 * (attempt + 1))
-            else:
-                continue
-            echo(json.dumps({"car": n + 1, "vin": vin, "model": car.model, "id": answer["id"]}))
-            yield answer
+            bad = rng.random() < bad_fraction
+            try:
+                car = agent.capture(Trigger(vin, model, twin={"index": index, "bad": bad}))
+                triggered[station] += 1
+                echo(f"line: {station} car {triggered[station]} {vin} model {model}{' (dark frames)' if bad else ''}"
+                     f" spooled #{car.meta['sequence']}")
+            except CaptureError as exc:
+                echo(f"line: {station} {vin}: {exc}")
             next_at += interval
-            time.sleep(max(0.0, next_at - time.monotonic()))
+
+    threads = [threading.Thread(target=station_line, args=(s, a, k * 3600.0 / jph / len(agents)), daemon=True)
+               for k, (s, a) in enumerate(agents.items())]
+    try:
+        for t in threads:
+            t.start()
+        for t in threads:
+            while t.is_alive():
+                t.join(0.5)
+        deadline = time.monotonic() + drain_s
+        while any(len(a.spool) for a in agents.values()) and time.monotonic() < deadline:
+            time.sleep(0.2)
+    finally:
+        stop.set()
+        for agent in agents.values():
+            agent.stop()
+    per_station = {s: {"triggered": triggered[s], **a.status()} for s, a in agents.items()}
+    total = {k: sum(v[k] for v in per_station.values()) for k in ("triggered", "sent", "repeats", "rejected", "spooled")}
+    return {"stations": per_station, **total, "answers": [x for a in agents.values() for x in a.stats.answers]}

@@ -983,9 +983,9 @@ def render_radiance(camera: Camera, car: CarInstance, lux: float | None = None,
     return rad
 
 
-def _motion_kernel(camera: Camera, car: CarInstance) -> np.ndarray | None:
+def _motion_kernel(camera: Camera, car: CarInstance, exposure_ms: float = EXPOSURE_MS) -> np.ndarray | None:
     """Box kernel along the image direction of world X, length = travel during the exposure."""
-    travel_mm = car.speed_m_s * EXPOSURE_MS  # m/s * ms = mm
+    travel_mm = car.speed_m_s * exposure_ms  # m/s * ms = mm
     if travel_mm <= 0:
         return None
     ends = camera.project(np.array([[car.hub_x - travel_mm / 2, car.lip_plane_y, car.hub_z],
@@ -1035,18 +1035,32 @@ def sensor_readout(img: np.ndarray, blur_sigma_px: float, electrons_per_dn: floa
     return noisy.astype(np.uint8)
 
 
-def _render(camera, model, car, noise_rng, lux, light_bar_intensity_dn):
+def render_exposed(camera: Camera, model: VehicleModel, car: CarInstance, noise_rng: np.random.Generator,
+                   exposure_ms: float = EXPOSURE_MS, gain: float = 1.0, light_power: float = 1.0
+                   ) -> tuple[np.ndarray, dict]:
+    """A frame taken with a station's settings. Light power scales the illuminance at the car (the
+    station's lights dominate the hall's), exposure the collected signal and motion blur; gain
+    scales the signal and, per DN, the read and shot noise. The defaults are render_frame."""
+    return _render(camera, model, car, noise_rng, lux=car.lux * light_power,
+                   light_bar_intensity_dn=car.light_bar_intensity_dn * light_power,
+                   exposure_ms=exposure_ms, gain=gain)
+
+
+def _render(camera, model, car, noise_rng, lux, light_bar_intensity_dn, exposure_ms=EXPOSURE_MS, gain=1.0):
     rad = render_radiance(camera, car, lux=lux, light_bar_intensity_dn=light_bar_intensity_dn)
     frame_lux = float(car.lux if lux is None else lux)
     height, width, channels = rad.shape
     img = rad if channels > 1 else rad[..., 0]
+    signal_scale = exposure_ms / EXPOSURE_MS * gain
+    if signal_scale != 1.0:
+        img = img * np.float32(signal_scale)
     if car.dust_mg_m3 > 0:
         small = cv2.resize(img, (width // 8, height // 8), interpolation=cv2.INTER_AREA)
         glow = cv2.GaussianBlur(small, (0, 0), 8.0)
         glow = cv2.resize(glow, (width, height), interpolation=cv2.INTER_LINEAR)
         img = img + (0.004 * car.dust_mg_m3) * glow
-    out = sensor_readout(img, car.blur_sigma_px, car.electrons_per_dn, car.read_noise_dn, noise_rng,
-                         motion_kernel=_motion_kernel(camera, car))
+    out = sensor_readout(img, car.blur_sigma_px, car.electrons_per_dn / gain, car.read_noise_dn * gain, noise_rng,
+                         motion_kernel=_motion_kernel(camera, car, exposure_ms))
     if channels > 1:
         out = cv2.cvtColor(out, cv2.COLOR_RGB2BGR)  # OpenCV's channel order
     truth = truth_for(camera, model, car)

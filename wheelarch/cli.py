@@ -75,7 +75,8 @@ def measure(
 
 
 def _mount_subcommands() -> None:
-    from backend.cli import db_app, line, serve, worker
+    from backend.capture_cli import app as capture_app
+    from backend.cli import db_app, line_app, serve, worker
     from backend.spc_cli import app as spc_app
     from bench.cli import app as bench_app
     from sim.cli import app as sim_app
@@ -86,9 +87,10 @@ def _mount_subcommands() -> None:
     app.add_typer(calibrate_app, name="calibrate", help="Station commissioning: intrinsics from board views.")
     app.add_typer(db_app, name="db", help="Database migrations and first-run contents.")
     app.add_typer(spc_app, name="spc", help="Control charts, rules and capability of any CSV column.")
+    app.add_typer(capture_app, name="capture", help="The station agent: cameras, trigger, disk spool, replay.")
     app.command(help="Run the inspection service API (--embedded: the whole service, nothing to install).")(serve)
     app.command(help="Run a measuring/webhook worker (Celery).")(worker)
-    app.command(help="A simulated production line posting twin cars to the API.")(line)
+    app.add_typer(line_app, name="line", help="A simulated production line driving capture agents with twin cars.")
 
 
 _mount_subcommands()
