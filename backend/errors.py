@@ -5,6 +5,7 @@ from __future__ import annotations
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from sqlalchemy.exc import DBAPIError, InterfaceError, OperationalError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 
@@ -33,6 +34,14 @@ def install_error_handlers(app: FastAPI) -> None:
         else:
             body = error_body(_STATUS_CODES.get(exc.status_code, f"http_{exc.status_code}"), str(exc.detail))
         return JSONResponse(body, status_code=exc.status_code, headers=exc.headers)
+
+    @app.exception_handler(DBAPIError)
+    async def _database(_request: Request, exc: DBAPIError):
+        if not exc.connection_invalidated and not isinstance(exc, (OperationalError, InterfaceError)):
+            raise exc
+        # the database restarting or out of reach: nothing was stored, the same request can be retried
+        return JSONResponse(error_body("database_unavailable", f"the database cannot be reached: {exc.orig}"),
+                            status_code=503, headers={"Retry-After": "2"})
 
     @app.exception_handler(RequestValidationError)
     async def _validation(_request: Request, exc: RequestValidationError):

@@ -25,6 +25,11 @@ class Settings(BaseSettings):
     frame_retention_days: float = Field(default=90.0, gt=0)
     task_soft_time_limit_s: int = 60
     task_time_limit_s: int = 90
+    # The worker's sweeper: every sweep_interval_s it queues again inspections still waiting
+    # lost_after_s after they were queued, and sends again webhooks overdue by as long (a message
+    # lost with a killed worker or a restarted broker). A repeat is harmless: both tasks are idempotent.
+    sweep_interval_s: float = Field(default=30.0, gt=0)
+    lost_after_s: float = Field(default=90.0, gt=0)
     webhook_timeout_s: float = 5.0
     webhook_max_attempts: int = Field(default=8, ge=1)
     webhook_backoff_s: float = Field(default=5.0, gt=0)  # attempt n waits backoff * 2**(n-1)

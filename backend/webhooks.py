@@ -79,6 +79,9 @@ def attempt_delivery(db: Session, delivery_id: int, settings: Settings, client: 
     if delivery is None or delivery.status != "pending":
         db.rollback()
         return (delivery.status if delivery else "missing"), None
+    if delivery.next_attempt_at is not None and delivery.next_attempt_at > utcnow() + timedelta(seconds=1):
+        db.rollback()  # a repeated message (the sweeper, a broker's redelivery): the due one will come
+        return delivery.status, None
     sub = db.get(WebhookSubscription, delivery.subscription_id)
     if sub is None or not sub.active:
         delivery.status = "failed"
@@ -116,6 +119,13 @@ def attempt_delivery(db: Session, delivery_id: int, settings: Settings, client: 
         delivery.next_attempt_at = utcnow() + timedelta(seconds=delay)
     db.commit()
     return delivery.status, delay
+
+
+def overdue_deliveries(db: Session, older_than_s: float) -> list[int]:
+    """Pending deliveries whose attempt is overdue by older_than_s: their message was lost."""
+    cutoff = utcnow() - timedelta(seconds=older_than_s)
+    return list(db.scalars(select(WebhookDelivery.id).where(WebhookDelivery.status == "pending",
+                                                            WebhookDelivery.next_attempt_at < cutoff)))
 
 
 def reset_for_redelivery(delivery: WebhookDelivery) -> None:

@@ -119,6 +119,28 @@ def service(
 
 
 @app.command()
+def faults(
+    cars: Annotated[int, typer.Option("--cars", min=2, help="cars per fault")] = 20,
+    api_stop_s: Annotated[float, typer.Option("--api-stop-s", min=1, help="how long the API stays down")] = 60.0,
+    only: Annotated[str | None, typer.Option("--only", help="comma-separated faults (default all five)")] = None,
+    json_out: Annotated[Path | None, typer.Option("--json")] = None,
+) -> None:
+    """Kill -9 a worker, restart Redis, PostgreSQL and the API, stop the API: submitted/stored/duplicated/webhooks."""
+    from bench.faults import FAULTS, FaultConfig, format_faults, run_faults
+
+    chosen = tuple(f.strip() for f in only.split(",")) if only else FAULTS
+    try:
+        results = run_faults(FaultConfig(cars=cars, api_stop_s=api_stop_s), chosen, echo=typer.echo)
+    except ValueError as exc:
+        fail(str(exc))
+    typer.echo(format_faults(results))
+    if json_out is not None:
+        json_out.parent.mkdir(parents=True, exist_ok=True)
+        json_out.write_text(json.dumps(results, indent=2) + "\n")
+        typer.echo(f"wrote {json_out}")
+
+
+@app.command()
 def spc(
     n: Annotated[int, typer.Option("--n", min=10, help="stored heights of the one model/position")] = 100_000,
     repeats: Annotated[int, typer.Option("--repeats", min=1)] = 15,

@@ -9,44 +9,18 @@ reads back when each result is stored. Nothing is asserted: it prints and writes
 from __future__ import annotations
 
 import os
-import socket
 import statistics
-import subprocess
-import sys
-import tempfile
 import time
-import uuid
 from datetime import UTC, datetime
-from pathlib import Path
 
 import httpx
 from sqlalchemy import func, select
 
-from backend.db import make_engine, make_sessionmaker
 from backend.line import post_car, render_line_set, twin_cars
-from backend.migrate import upgrade
 from backend.models import Inspection, WheelResult
-from backend.seed import save_credentials, seed_twin
-from backend.settings import Settings
+from bench.stack import ServiceStack
 
-PG_ADMIN = "postgresql://postgres@127.0.0.1:5432/postgres"
-REDIS_URL = "redis://127.0.0.1:6379/0"
-REPO = Path(__file__).resolve().parents[1]
 POLL_S = 0.01
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def _env(settings: Settings) -> dict[str, str]:
-    env = {**os.environ, "WHEELARCH_DATA_DIR": str(settings.data_dir), "WHEELARCH_BROKER_URL": settings.broker_url,
-           "WHEELARCH_QUEUE_PREFIX": settings.queue_prefix}
-    if settings.database_url:
-        env["WHEELARCH_DATABASE_URL"] = settings.database_url
-    return env
 
 
 def _percentile(values: list[float], q: float) -> float:
@@ -58,72 +32,29 @@ def _percentile(values: list[float], q: float) -> float:
 
 def run_service_bench(workers: int = 1, cars: int = 30, embedded: bool = False, in_flight: int | None = None,
                       echo=print) -> dict:
-    import psycopg
-
     in_flight = in_flight or workers
     line_cars = twin_cars(render_line_set())
-    tmp = Path(tempfile.mkdtemp(prefix="wheelarch-bench-"))
-    db_name = None
-    if embedded:
-        settings = Settings(data_dir=tmp, broker_url="filesystem://")
-    else:
-        db_name = f"wheelarch_bench_{uuid.uuid4().hex[:8]}"
-        with psycopg.connect(PG_ADMIN, autocommit=True) as conn:
-            conn.execute(f'CREATE DATABASE "{db_name}"')
-        settings = Settings(data_dir=tmp, database_url=f"postgresql+psycopg://postgres@127.0.0.1:5432/{db_name}",
-                            broker_url=REDIS_URL, queue_prefix=f"wheelarch-bench-{uuid.uuid4().hex[:8]}")
-    upgrade(settings.sqlalchemy_url)
-    engine = make_engine(settings.sqlalchemy_url)
-    sessions = make_sessionmaker(engine)
-    with sessions() as db:
-        creds = seed_twin(db)
-    save_credentials(tmp, creds)
-    port = _free_port()
-    url = f"http://127.0.0.1:{port}"
-    exe = [sys.executable, "-m", "wheelarch.cli"]
-    logs = open(tmp / "processes.log", "wb")
-    procs = [subprocess.Popen(exe + ["serve", "--port", str(port)], env=_env(settings), cwd=REPO, stdout=logs,
-                              stderr=subprocess.STDOUT)]
-    procs += [subprocess.Popen(exe + ["worker", "--loglevel", "WARNING"], env=_env(settings), cwd=REPO, stdout=logs,
-                               stderr=subprocess.STDOUT) for _ in range(workers)]
+    stack = ServiceStack(embedded=embedded)
     try:
-        _wait_ready(url, procs)
-        _warm_up(url, creds["line_key"], line_cars, sessions, workers)
-        latencies, stored_at, submitted, t_first = _drive(url, creds["line_key"], line_cars, cars, in_flight, sessions)
+        stack.prepare()
+        stack.start_api(wait=False)
+        for _ in range(workers):
+            stack.start_worker()
+        stack.wait_ready()
+        url, key, sessions = stack.url, stack.creds["line_key"], stack.sessions
+        _warm_up(url, key, line_cars, sessions, workers)
+        latencies, stored_at, submitted, t_first = _drive(url, key, line_cars, cars, in_flight, sessions)
+        counts = stored_counts(sessions, "WBENCH")
         with sessions() as db:
-            stored = db.scalar(select(func.count()).select_from(Inspection).where(
-                Inspection.status == "done", Inspection.vin.like("WBENCH%")))
-            dup_vins = db.scalar(select(func.count()).select_from(
-                select(Inspection.vin).where(Inspection.vin.like("WBENCH%")).group_by(Inspection.vin)
-                .having(func.count() > 1).subquery()))
-            dup_wheels = db.scalar(select(func.count()).select_from(
-                select(WheelResult.inspection_id).group_by(WheelResult.inspection_id)
-                .having(func.count() > 4).subquery()))
             worker_s = [d for (d,) in db.execute(select(Inspection.duration_s).where(
                 Inspection.vin.like("WBENCH%"), Inspection.duration_s.is_not(None)))]
     finally:
-        for p in procs:
-            p.terminate()
-        for p in procs:
-            try:
-                p.wait(timeout=30)
-            except subprocess.TimeoutExpired:
-                p.kill()
-        engine.dispose()
-        if db_name:
-            with psycopg.connect(PG_ADMIN, autocommit=True) as conn:
-                conn.execute(f'DROP DATABASE IF EXISTS "{db_name}" WITH (FORCE)')
-            import redis
-
-            client = redis.Redis.from_url(REDIS_URL)
-            keys = list(client.scan_iter(f"*{settings.queue_prefix}*"))
-            if keys:
-                client.delete(*keys)
+        stack.close()
     span = max(stored_at) - t_first if stored_at else float("nan")
     return {
         "stack": "embedded (SQLite + filesystem broker)" if embedded else "Redis + PostgreSQL",
         "workers": workers, "in_flight": in_flight, "cars": cars,
-        "submitted": submitted, "stored": stored, "duplicated": dup_vins + dup_wheels,
+        "submitted": submitted, "stored": counts["stored"], "duplicated": counts["duplicated"],
         "p50_s": statistics.median(latencies) if latencies else None,
         "p95_s": _percentile(latencies, 0.95) if latencies else None,
         "max_s": max(latencies) if latencies else None,
@@ -133,18 +64,19 @@ def run_service_bench(workers: int = 1, cars: int = 30, embedded: bool = False, 
     }
 
 
-def _wait_ready(url: str, procs: list[subprocess.Popen], timeout_s: float = 60) -> None:
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        if any(p.poll() is not None for p in procs):
-            raise RuntimeError("a service process exited during start-up")
-        try:
-            if httpx.get(f"{url}/readyz", timeout=2).status_code == 200:
-                return
-        except httpx.HTTPError:
-            pass
-        time.sleep(0.2)
-    raise RuntimeError("the service did not become ready")
+def stored_counts(sessions, vin_prefix: str) -> dict[str, int]:
+    """Cars (VINs) with a stored result, measured or rejected; and records beyond one per car: a
+    second inspection of a VIN, a second result for a wheel of an inspection."""
+    mine = Inspection.vin.like(f"{vin_prefix}%")
+    with sessions() as db:
+        stored = db.scalar(select(func.count(func.distinct(Inspection.vin))).where(mine, Inspection.status != "queued"))
+        rows = db.scalar(select(func.count()).select_from(Inspection).where(mine))
+        vins = db.scalar(select(func.count(func.distinct(Inspection.vin))).where(mine))
+        per_wheel = (select(func.count().label("n")).select_from(WheelResult)
+                     .join(Inspection, Inspection.id == WheelResult.inspection_id).where(mine)
+                     .group_by(WheelResult.inspection_id, WheelResult.position).subquery())
+        extra_wheels = int(db.scalar(select(func.coalesce(func.sum(per_wheel.c.n - 1), 0))))
+    return {"stored": stored, "duplicated": (rows - vins) + extra_wheels}
 
 
 def _warm_up(url: str, key: str, line_cars, sessions, workers: int) -> None:

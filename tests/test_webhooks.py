@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import json
-import threading
-from http.server import BaseHTTPRequestHandler, HTTPServer
 
 import pytest
 
 from backend.models import WebhookDelivery, WebhookSubscription
 from backend.webhooks import attempt_delivery, queue_deliveries, sign, verify
+from bench.webhook_receiver import Receiver
 from tests.service_support import bearer
 
 
@@ -23,38 +22,6 @@ def test_signature_matches_the_standard_webhooks_example():
     assert verify(secret, headers, '{"test": 2432232314}', now=1614265330 + 10)
     assert not verify(secret, headers, '{"test": 2432232315}', now=1614265330 + 10)
     assert not verify(secret, headers, '{"test": 2432232314}', now=1614265330 + 3600)  # replayed late
-
-
-class Receiver:
-    """A tiny HTTP server thread that answers the given status codes in turn and keeps what it got."""
-
-    def __init__(self, statuses: list[int]):
-        self.statuses = list(statuses)
-        self.received: list[tuple[dict, str]] = []
-        outer = self
-
-        class Handler(BaseHTTPRequestHandler):
-            def do_POST(self):
-                body = self.rfile.read(int(self.headers["content-length"])).decode()
-                outer.received.append(({k.lower(): v for k, v in self.headers.items()}, body))
-                status = outer.statuses.pop(0) if outer.statuses else 200
-                self.send_response(status)
-                self.end_headers()
-
-            def log_message(self, *args):
-                pass
-
-        self.server = HTTPServer(("127.0.0.1", 0), Handler)
-        self.url = f"http://127.0.0.1:{self.server.server_port}/hook"
-        self.thread = threading.Thread(target=self.server.serve_forever, daemon=True)
-
-    def __enter__(self):
-        self.thread.start()
-        return self
-
-    def __exit__(self, *exc):
-        self.server.shutdown()
-        self.server.server_close()
 
 
 @pytest.fixture

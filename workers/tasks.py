@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 
@@ -20,7 +21,7 @@ from backend.models import Calibration, Event, Frame, Inspection, WheelResult
 from backend.results import car_differences, car_verdict, inspection_json, wheel_verdict
 from backend.settings import get_settings
 from backend.storage import FrameStore
-from backend.webhooks import attempt_delivery, queue_deliveries
+from backend.webhooks import attempt_delivery, overdue_deliveries, queue_deliveries
 from wheelarch.files import decode_image
 from workers.celery_app import MEASURE_TASK, WEBHOOK_TASK, app, send_measure, send_webhook
 from workers.vision.config import parse_camera, parse_vehicle_model
@@ -192,13 +193,36 @@ def deliver_webhook(self, delivery_id: int) -> None:
         send_webhook(app, settings, delivery_id, countdown=delay)
 
 
+def sweep_lost_messages(session_factory, settings=None) -> tuple[list[str], list[int]]:
+    """Queue again inspections and webhooks whose message has waited over lost_after_s: lost with a
+    killed worker, a broker restarted without its data, or never published. Returns what was sent."""
+    settings = settings or get_settings()
+    with session_factory() as db:
+        ids = requeue_stale(db, lambda i: send_measure(app, settings, i), settings.lost_after_s)
+        deliveries = overdue_deliveries(db, settings.lost_after_s)
+    for delivery_id in deliveries:
+        send_webhook(app, settings, delivery_id)
+    if ids or deliveries:
+        logging.getLogger(__name__).warning("queued again %d inspection(s) and %d webhook(s) whose message was lost",
+                                            len(ids), len(deliveries))
+    return ids, deliveries
+
+
 @worker_ready.connect
-def requeue_lost_inspections(**_) -> None:
-    """A worker that starts (or restarts after a crash) queues again what has waited longer than
-    a task may run: its message was lost with a killed worker, or never published."""
+def start_sweeper(**_) -> None:
+    """In the worker's main process: sweep at start (a restart after a crash) and then every
+    sweep_interval_s, on an engine of its own (the pool's processes are forked from this one)."""
     settings = get_settings()
-    with sessions()() as db:
-        ids = requeue_stale(db, lambda i: send_measure(app, settings, i), settings.task_time_limit_s)
-    if ids:
-        logging.getLogger(__name__).warning("queued again %d inspection(s) whose message was lost: %s",
-                                            len(ids), ", ".join(ids))
+    engine = make_engine(settings.sqlalchemy_url)
+    session_factory = make_sessionmaker(engine)
+
+    def loop() -> None:
+        while True:
+            try:
+                sweep_lost_messages(session_factory, settings)
+            except Exception as exc:  # the database or broker away: try again next round
+                logging.getLogger(__name__).warning("sweep failed: %s: %s", exc.__class__.__name__, exc)
+            engine.dispose()  # no connection held between sweeps, so none is inherited by a forked child
+            time.sleep(settings.sweep_interval_s)
+
+    threading.Thread(target=loop, name="wheelarch-sweeper", daemon=True).start()
