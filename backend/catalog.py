@@ -51,11 +51,18 @@ def current_recipes(db: Session) -> list[VehicleModelVersion]:
     return [r for r in rows if not r.retired]
 
 
+RECIPE_READ_ONLY = ("version", "retired", "created_at", "created_by")  # what a GET adds; a PUT of it is fine
+
+
 def normalised_recipe(doc) -> dict:
     try:
-        return parse_vehicle_model(doc).to_dict()
+        recipe = parse_vehicle_model(doc).to_dict()
     except ConfigError as exc:
         raise config_error(exc) from None
+    unknown = sorted(set(doc) - set(recipe) - {"format", *RECIPE_READ_ONLY})
+    if unknown:
+        raise APIError(422, "unknown_field", f"a vehicle model has no field {', '.join(map(repr, unknown))}", unknown[0])
+    return recipe
 
 
 def save_recipe(db: Session, doc: dict, actor: str, *, code: str | None = None, create: bool) -> VehicleModelVersion:

@@ -48,4 +48,5 @@ def install_error_handlers(app: FastAPI) -> None:
         first = exc.errors()[0] if exc.errors() else {"loc": (), "msg": "invalid request"}
         loc = [str(p) for p in first.get("loc", ()) if p not in ("body", "query", "path", "header")]
         field = ".".join(loc) or None
-        return JSONResponse(error_body("invalid_field", first.get("msg", "invalid"), field), status_code=422)
+        code = "unknown_field" if first.get("type") == "extra_forbidden" else "invalid_field"
+        return JSONResponse(error_body(code, first.get("msg", "invalid"), field), status_code=422)

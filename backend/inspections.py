@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import re
 import uuid
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -28,6 +29,9 @@ from wheelarch.files import decode_image
 from workers.vision.config import POSITIONS
 
 VIN_MAX = 32
+VIN_PATTERN = re.compile(r"[A-Z0-9-]+")  # ISO 3779 letters and digits; plants' body numbers add '-'
+# the form's text fields and their longest values (the database columns' widths)
+TEXT_FIELDS = {"vin": VIN_MAX, "model": 32, "station": 64, "captured_at": 64, "operator": 64, "shift": 32}
 _DECODE_POOL = ThreadPoolExecutor(max_workers=4, thread_name_prefix="decode")
 
 
@@ -83,7 +87,17 @@ def parse_form(items: list[tuple[str, str | FilePart]], max_frames_per_wheel: in
     frames: list[UploadedFrame] = []
     for name, value in items:
         if isinstance(value, str):
-            text[name] = value.strip()
+            if name in POSITIONS:
+                raise APIError(422, "not_an_image", f"'{name}' came as a text field; send the frame as a file part", name)
+            if name not in TEXT_FIELDS:
+                raise APIError(422, "unknown_field", f"'{name}' is not a field of an inspection "
+                               f"({', '.join(TEXT_FIELDS)} and the frames {', '.join(POSITIONS)})", name)
+            value = value.strip()
+            if len(value) > TEXT_FIELDS[name]:
+                raise APIError(422, "invalid_field", f"{name} is longer than {TEXT_FIELDS[name]} characters", name)
+            if any(ord(c) < 32 or ord(c) == 127 for c in value):
+                raise APIError(422, "invalid_field", f"{name} holds control characters", name)
+            text[name] = value
             continue
         if name not in POSITIONS:
             raise APIError(422, "unknown_position", f"'{name}' is not a wheel position ({', '.join(POSITIONS)})", name)
@@ -92,8 +106,8 @@ def parse_form(items: list[tuple[str, str | FilePart]], max_frames_per_wheel: in
     for name in ("vin", "model", "station", "captured_at"):
         if not text.get(name):
             raise APIError(422, "missing_field", f"the form field '{name}' is required", name)
-    if len(text["vin"]) > VIN_MAX:
-        raise APIError(422, "invalid_field", f"vin is longer than {VIN_MAX} characters", "vin")
+    if not VIN_PATTERN.fullmatch(text["vin"]):
+        raise APIError(422, "invalid_field", "vin may hold only the letters A-Z, digits and '-'", "vin")
     for pos in POSITIONS:
         if sum(f.position == pos for f in frames) > max_frames_per_wheel:
             raise APIError(422, "too_many_frames", f"more than {max_frames_per_wheel} frames for {pos}", pos)

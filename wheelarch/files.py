@@ -12,6 +12,8 @@ from workers.vision.config import ConfigError, Station, VehicleModel, parse_stat
 
 # Refuse absurd images before decoding them whole (decompression bombs).
 MAX_IMAGE_PIXELS = 60_000_000
+# A frame's file may exceed its raw pixel values by this much (headers, EXIF, a colour profile).
+MAX_METADATA_BYTES = 1024 * 1024
 
 
 class InputFileError(Exception):
@@ -68,27 +70,93 @@ def read_image(path: str | Path) -> np.ndarray:
 
 
 def decode_image(data: bytes) -> np.ndarray:
-    """Bytes of a PNG/JPEG/BMP/TIFF -> uint8 array (HxW or HxWx3 BGR)."""
-    buf = np.frombuffer(data, dtype=np.uint8)
-    header_size = _header_pixels(data)
+    """Bytes of a PNG/JPEG/BMP/TIFF -> uint8 array (HxW or HxWx3 BGR); ValueError says what is wrong.
+
+    The header is checked before decoding: the format (only these four reach a decoder), the pixel
+    count (decompression bombs), and that the file is whole (a truncated PNG or JPEG decodes into a
+    half-grey picture without an error)."""
+    if not data:
+        raise ValueError("empty file")
+    kind = _image_kind(data)
+    if kind is None:
+        raise ValueError("not a PNG, JPEG, BMP or TIFF file")
+    header_size = _header_pixels(kind, data)
     if header_size is not None and header_size > MAX_IMAGE_PIXELS:
         raise ValueError(f"image of {header_size} pixels is over the {MAX_IMAGE_PIXELS} limit")
-    image = cv2.imdecode(buf, cv2.IMREAD_UNCHANGED)
+    if kind == "png" and len(data) > 25 and data[25] == 4:
+        raise ValueError("grey + alpha PNG (two channels); expected grey or colour")
+    if kind == "png" and b"IEND" not in data[-16:]:
+        raise ValueError("truncated PNG (no IEND chunk at the end)")
+    if kind == "jpeg" and b"\xff\xd9" not in data[-64:]:
+        raise ValueError("truncated JPEG (no end-of-image marker)")
+    image = cv2.imdecode(np.frombuffer(data, dtype=np.uint8), cv2.IMREAD_UNCHANGED)
     if image is None:
-        raise ValueError("not a decodable PNG, JPEG, BMP or TIFF image")
+        raise ValueError(f"not a decodable {kind.upper()} image")
     if image.dtype != np.uint8:
         raise ValueError(f"{image.dtype} pixels; expected 8-bit")
     if image.ndim == 3 and image.shape[2] == 4:
         image = cv2.cvtColor(image, cv2.COLOR_BGRA2BGR)
     if image.ndim == 3 and image.shape[2] not in (1, 3):
         raise ValueError(f"{image.shape[2]} channels; expected 1 or 3")
+    if len(data) > image.size + MAX_METADATA_BYTES:
+        raise ValueError(f"{len(data)} bytes for {image.size} pixel values: over {MAX_METADATA_BYTES} bytes of "
+                         "metadata or padding")
     return image
 
 
-def _header_pixels(data: bytes) -> int | None:
-    """Width x height from a PNG header without decoding (other formats: OpenCV's own limits)."""
-    if data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) >= 24:
-        w = int.from_bytes(data[16:20], "big")
-        h = int.from_bytes(data[20:24], "big")
-        return w * h
+def _image_kind(data: bytes) -> str | None:
+    if data[:8] == b"\x89PNG\r\n\x1a\n":
+        return "png"
+    if data[:3] == b"\xff\xd8\xff":
+        return "jpeg"
+    if data[:2] == b"BM":
+        return "bmp"
+    if data[:4] in (b"II*\0", b"MM\0*"):
+        return "tiff"
     return None
+
+
+def _header_pixels(kind: str, data: bytes) -> int | None:
+    """Width x height from the file's header, without decoding; None when the header is unreadable
+    (the decoder then refuses the file)."""
+    try:
+        if kind == "png":
+            return int.from_bytes(data[16:20], "big") * int.from_bytes(data[20:24], "big")
+        if kind == "bmp":
+            return abs(int.from_bytes(data[18:22], "little", signed=True) * int.from_bytes(data[22:26], "little", signed=True))
+        if kind == "jpeg":
+            return _jpeg_pixels(data)
+        return _tiff_pixels(data)
+    except (IndexError, ValueError):
+        return None
+
+
+_JPEG_SOF = {0xC0, 0xC1, 0xC2, 0xC3, 0xC5, 0xC6, 0xC7, 0xC9, 0xCA, 0xCB, 0xCD, 0xCE, 0xCF}
+
+
+def _jpeg_pixels(data: bytes) -> int | None:
+    i = 2
+    while i + 9 < len(data):
+        if data[i] != 0xFF:
+            return None
+        marker = data[i + 1]
+        if marker in _JPEG_SOF:
+            return int.from_bytes(data[i + 5:i + 7], "big") * int.from_bytes(data[i + 7:i + 9], "big")
+        if marker == 0xFF:  # fill byte
+            i += 1
+            continue
+        i += 2 + int.from_bytes(data[i + 2:i + 4], "big")
+    return None
+
+
+def _tiff_pixels(data: bytes) -> int | None:
+    order = "little" if data[:2] == b"II" else "big"
+    ifd = int.from_bytes(data[4:8], order)
+    count = int.from_bytes(data[ifd:ifd + 2], order)
+    dims = {}
+    for k in range(count):
+        entry = data[ifd + 2 + 12 * k: ifd + 14 + 12 * k]
+        tag, kind = int.from_bytes(entry[0:2], order), int.from_bytes(entry[2:4], order)
+        if tag in (256, 257):
+            dims[tag] = int.from_bytes(entry[8:10] if kind == 3 else entry[8:12], order)
+    return dims[256] * dims[257] if len(dims) == 2 else None

@@ -6,7 +6,7 @@ from datetime import timedelta
 from typing import Annotated
 
 from fastapi import APIRouter, Depends, Query, Request
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, ConfigDict, Field
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
@@ -23,17 +23,20 @@ router = APIRouter(prefix="/api/v1", tags=["access"])
 
 
 class Login(BaseModel):
+    model_config = ConfigDict(extra="forbid")  # an unknown field is a mistake to report, not to drop
     username: str
     password: str
 
 
 class NewUser(BaseModel):
+    model_config = ConfigDict(extra="forbid")  # an unknown field is a mistake to report, not to drop
     username: str = Field(min_length=1, max_length=64)
     password: str = Field(min_length=10)
     role: str = Field(pattern="^(" + "|".join(PEOPLE_ROLES) + ")$")
 
 
 class NewKey(BaseModel):
+    model_config = ConfigDict(extra="forbid")  # an unknown field is a mistake to report, not to drop
     name: str = Field(min_length=1, max_length=128)
     role: str = Field(pattern="^(" + "|".join(ROLES) + ")$")
     station_id: str | None = None
