@@ -5,7 +5,7 @@ from __future__ import annotations
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
-from sqlalchemy.exc import DBAPIError, InterfaceError, OperationalError
+from sqlalchemy.exc import DataError, DBAPIError, InterfaceError, OperationalError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 
@@ -37,6 +37,11 @@ def install_error_handlers(app: FastAPI) -> None:
 
     @app.exception_handler(DBAPIError)
     async def _database(_request: Request, exc: DBAPIError):
+        if isinstance(exc, DataError):
+            # a value the database cannot hold (an id past its integer range, a NUL in a text):
+            # the request's fault, though no check before the database caught it
+            return JSONResponse(error_body("invalid_value", f"a value the database cannot store: {exc.orig}"),
+                                status_code=422)
         if not exc.connection_invalidated and not isinstance(exc, (OperationalError, InterfaceError)):
             raise exc
         # the database restarting or out of reach: nothing was stored, the same request can be retried
