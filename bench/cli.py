@@ -119,6 +119,22 @@ def service(
 
 
 @app.command()
+def load(
+    cars: Annotated[int, typer.Option("--cars", min=1)] = 120,
+    rate: Annotated[float, typer.Option("--rate", min=0.01, help="cars per second, offered whatever the service does")] = 1.0,
+    workers: Annotated[int, typer.Option("--workers", min=1)] = 2,
+    embedded: Annotated[bool, typer.Option("--embedded", help="SQLite + filesystem broker instead of Redis + PostgreSQL")] = False,
+    json_out: Annotated[Path | None, typer.Option("--json")] = None,
+) -> None:
+    """A sustained arrival rate: throughput, p50/p95/p99 submit -> result latency, errors."""
+    from bench.load import format_load, run_load
+
+    report = run_load(cars=cars, rate=rate, workers=workers, embedded=embedded)
+    typer.echo(format_load(report))
+    _write_json(report, json_out)
+
+
+@app.command()
 def faults(
     cars: Annotated[int, typer.Option("--cars", min=2, help="cars per fault")] = 20,
     api_stop_s: Annotated[float, typer.Option("--api-stop-s", min=1, help="how long the API stays down")] = 60.0,

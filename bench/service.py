@@ -23,7 +23,7 @@ from bench.stack import ServiceStack
 POLL_S = 0.01
 
 
-def _percentile(values: list[float], q: float) -> float:
+def percentile(values: list[float], q: float) -> float:
     ordered = sorted(values)
     k = (len(ordered) - 1) * q
     lo, hi = int(k), min(int(k) + 1, len(ordered) - 1)
@@ -42,7 +42,7 @@ def run_service_bench(workers: int = 1, cars: int = 30, embedded: bool = False, 
             stack.start_worker()
         stack.wait_ready()
         url, key, sessions = stack.url, stack.creds["line_key"], stack.sessions
-        _warm_up(url, key, line_cars, sessions, workers)
+        warm_up(url, key, line_cars, sessions, workers)
         latencies, stored_at, submitted, t_first = _drive(url, key, line_cars, cars, in_flight, sessions)
         counts = stored_counts(sessions, "WBENCH")
         with sessions() as db:
@@ -56,7 +56,7 @@ def run_service_bench(workers: int = 1, cars: int = 30, embedded: bool = False, 
         "workers": workers, "in_flight": in_flight, "cars": cars,
         "submitted": submitted, "stored": counts["stored"], "duplicated": counts["duplicated"],
         "p50_s": statistics.median(latencies) if latencies else None,
-        "p95_s": _percentile(latencies, 0.95) if latencies else None,
+        "p95_s": percentile(latencies, 0.95) if latencies else None,
         "max_s": max(latencies) if latencies else None,
         "throughput_cars_per_s": len(stored_at) / span if stored_at else None,
         "worker_median_s": statistics.median(worker_s) if worker_s else None,
@@ -79,7 +79,7 @@ def stored_counts(sessions, vin_prefix: str) -> dict[str, int]:
     return {"stored": stored, "duplicated": (rows - vins) + extra_wheels}
 
 
-def _warm_up(url: str, key: str, line_cars, sessions, workers: int) -> None:
+def warm_up(url: str, key: str, line_cars, sessions, workers: int) -> None:
     """One car per worker first, so that per-process caches (prepared cameras) do not count."""
     with httpx.Client(base_url=url, headers={"Authorization": f"Bearer {key}"}, timeout=60) as client:
         ids = [post_car(client, line_cars[i % len(line_cars)], "TWIN-1", f"WARMUP{i:011d}")["id"]

@@ -1,0 +1,125 @@
+"""`wheelarch bench load`: the service under a sustained arrival rate (open loop), as a line is.
+
+Cars arrive every 1/rate s whatever the service does (each POST on a thread of its own, so a slow
+answer delays no later car); a car's latency runs from the start of its POST to the moment a
+reader of the database sees its result stored. The stack is bench.stack's (Redis + PostgreSQL of
+its own, or embedded), with W workers; the cars are the line's twin cars, models A-G at random,
+their frames read once (the agent's work on the station's machine is not part of this load).
+"""
+
+from __future__ import annotations
+
+import os
+import random
+import statistics
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from datetime import UTC, datetime
+
+import httpx
+from sqlalchemy import select
+
+from backend.line import car_request, render_line_set, twin_cars, twin_vin
+from backend.models import Inspection
+from bench.service import percentile, stored_counts, warm_up
+from bench.stack import ServiceStack
+
+POLL_S = 0.02
+
+
+def run_load(cars: int = 120, rate: float = 1.0, workers: int = 2, embedded: bool = False, seed: int = 0,
+             echo=print) -> dict:
+    line_cars = twin_cars(render_line_set())
+    requests = [car_request(car, "TWIN-1", "") for car in line_cars]  # frames read once
+    stack = ServiceStack(embedded=embedded)
+    try:
+        stack.prepare()
+        stack.start_api(wait=False)
+        for _ in range(workers):
+            stack.start_worker()
+        stack.wait_ready()
+        key = stack.creds["line_key"]
+        warm_up(stack.url, key, line_cars, stack.sessions, workers)
+        report = _drive(stack, key, requests, cars, rate, random.Random(seed), echo)
+        report.update(stored_counts(stack.sessions, "WLOAD"))
+    finally:
+        stack.close()
+    return {"stack": "embedded (SQLite + filesystem broker)" if embedded else "Redis + PostgreSQL",
+            "workers": workers, "cars": cars, "rate": rate, "cpu_count": os.cpu_count(), **report}
+
+
+def _drive(stack: ServiceStack, key: str, requests, cars: int, rate: float, rng: random.Random, echo) -> dict:
+    submitted_at: dict[str, float] = {}  # inspection id -> start of its POST
+    errors: list[str] = []
+    lock = threading.Lock()
+    client = httpx.Client(base_url=stack.url, headers={"Authorization": f"Bearer {key}"}, timeout=60,
+                          limits=httpx.Limits(max_connections=64))
+
+    def submit(n: int, t0: float) -> None:
+        data, files = requests[rng.randrange(len(requests))]
+        vin = "WLOAD" + twin_vin(rng)[5:]
+        try:
+            resp = client.post("/api/v1/inspections", data={**data, "vin": vin,
+                                                            "captured_at": datetime.now(UTC).isoformat()},
+                               files=files, headers={"Idempotency-Key": f"load-{vin}"})
+            if resp.status_code != 202:
+                raise RuntimeError(f"{resp.status_code} {resp.text[:200]}")
+            with lock:
+                submitted_at[resp.json()["id"]] = t0
+        except (httpx.HTTPError, RuntimeError) as exc:
+            with lock:
+                errors.append(f"car {n}: {exc}")
+
+    latencies: dict[str, float] = {}
+    failed: set[str] = set()
+    start = time.monotonic()
+    with ThreadPoolExecutor(max_workers=32) as pool:
+        for n in range(cars):
+            due = start + n / rate
+            time.sleep(max(0.0, due - time.monotonic()))
+            pool.submit(submit, n, time.monotonic())
+            _collect(stack, submitted_at, latencies, failed, lock)
+        last_submit = time.monotonic()
+    deadline = time.monotonic() + 300
+    while len(latencies) + len(errors) < cars and time.monotonic() < deadline:
+        _collect(stack, submitted_at, latencies, failed, lock)
+        time.sleep(POLL_S)
+    client.close()
+    values = list(latencies.values())
+    stored_times = [submitted_at[i] + latencies[i] for i in latencies]
+    span = max(stored_times) - start if stored_times else float("nan")
+    return {
+        "submit_span_s": round(last_submit - start, 2),
+        "offered_rate": round(cars / (last_submit - start), 3) if cars > 1 else None,
+        "sustained_rate": round(len(values) / span, 3) if values else None,
+        "p50_s": statistics.median(values) if values else None,
+        "p95_s": percentile(values, 0.95) if values else None,
+        "p99_s": percentile(values, 0.99) if values else None,
+        "max_s": max(values) if values else None,
+        "results": len(values), "failed": len(failed), "errors": len(errors), "error_samples": errors[:5],
+    }
+
+
+def _collect(stack, submitted_at, latencies, failed, lock) -> None:
+    with lock:
+        waiting = [i for i in submitted_at if i not in latencies]
+    if not waiting:
+        return
+    with stack.sessions() as db:
+        done = db.execute(select(Inspection.id, Inspection.status).where(
+            Inspection.id.in_(waiting), Inspection.status != "queued")).all()
+    now = time.monotonic()
+    for inspection_id, status in done:
+        latencies[inspection_id] = now - submitted_at[inspection_id]
+        if status == "failed":
+            failed.add(inspection_id)
+
+
+def format_load(r: dict) -> str:
+    return (f"{r['stack']}, {r['workers']} worker(s), {r['cars']} cars offered at {r['rate']:g}/s "
+            f"(achieved {r['offered_rate']}/s) on {r['cpu_count']} cores\n"
+            f"  sustained {r['sustained_rate']} cars/s; submit -> result p50 {r['p50_s']:.3f} s, "
+            f"p95 {r['p95_s']:.3f} s, p99 {r['p99_s']:.3f} s, max {r['max_s']:.3f} s\n"
+            f"  results {r['results']} (failed {r['failed']}), errors {r['errors']}, stored {r['stored']}, "
+            f"duplicated {r['duplicated']}")
