@@ -69,10 +69,7 @@ def run_faults(config: FaultConfig = FaultConfig(), faults: tuple[str, ...] = FA
         stack = ServiceStack(database_url=pg.url, broker_url=redis.url, folder=folder / "service", env={
             "WHEELARCH_LOST_AFTER_S": str(config.lost_after_s), "WHEELARCH_SWEEP_INTERVAL_S": str(config.sweep_interval_s),
             "WHEELARCH_WEBHOOK_BACKOFF_S": "0.5"})
-        stack.prepare()
-        stack.start_api(wait=False)
-        stack.start_worker()
-        stack.wait_ready()
+        stack.start(workers=1)
         with Receiver() as receiver:
             _subscribe(stack, receiver.url)
             for n, fault in enumerate(faults):

@@ -34,11 +34,7 @@ def run_load(cars: int = 120, rate: float = 1.0, workers: int = 2, embedded: boo
     requests = [car_request(car, "TWIN-1", "") for car in line_cars]  # frames read once
     stack = ServiceStack(embedded=embedded)
     try:
-        stack.prepare()
-        stack.start_api(wait=False)
-        for _ in range(workers):
-            stack.start_worker()
-        stack.wait_ready()
+        stack.start(workers)
         key = stack.creds["line_key"]
         warm_up(stack.url, key, line_cars, stack.sessions, workers)
         report = _drive(stack, key, requests, cars, rate, random.Random(seed), echo)

@@ -36,11 +36,7 @@ def run_service_bench(workers: int = 1, cars: int = 30, embedded: bool = False, 
     line_cars = twin_cars(render_line_set())
     stack = ServiceStack(embedded=embedded)
     try:
-        stack.prepare()
-        stack.start_api(wait=False)
-        for _ in range(workers):
-            stack.start_worker()
-        stack.wait_ready()
+        stack.start(workers)
         url, key, sessions = stack.url, stack.creds["line_key"], stack.sessions
         warm_up(url, key, line_cars, sessions, workers)
         latencies, stored_at, submitted, t_first = _drive(url, key, line_cars, cars, in_flight, sessions)

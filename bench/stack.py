@@ -162,6 +162,14 @@ class ServiceStack:
             self.creds = seed_twin(db)
         save_credentials(self.folder, self.creds)
 
+    def start(self, workers: int) -> None:
+        """prepare(), then the API and `workers` workers, until ready."""
+        self.prepare()
+        self.start_api(wait=False)
+        for _ in range(workers):
+            self.start_worker()
+        self.wait_ready()
+
     def _spawn(self, *args: str) -> subprocess.Popen:
         # a session of its own: kill_worker takes the pool's child processes with it
         return subprocess.Popen([sys.executable, "-m", "wheelarch.cli", *args], env=self.env(), cwd=REPO,
