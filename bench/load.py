@@ -69,25 +69,33 @@ def _drive(stack: ServiceStack, key: str, requests, cars: int, rate: float, rng:
 
     latencies: dict[str, float] = {}
     failed: set[str] = set()
+    finished = threading.Event()
+
+    def collect() -> None:  # a reader of the database, every POLL_S, from the first car to the last result
+        while not finished.is_set():
+            _collect(stack, submitted_at, latencies, failed, lock)
+            time.sleep(POLL_S)
+
+    reader = threading.Thread(target=collect, daemon=True)
+    reader.start()
     start = time.monotonic()
     with ThreadPoolExecutor(max_workers=32) as pool:
         for n in range(cars):
-            due = start + n / rate
-            time.sleep(max(0.0, due - time.monotonic()))
+            time.sleep(max(0.0, start + n / rate - time.monotonic()))
             pool.submit(submit, n, time.monotonic())
-            _collect(stack, submitted_at, latencies, failed, lock)
         last_submit = time.monotonic()
     deadline = time.monotonic() + 300
     while len(latencies) + len(errors) < cars and time.monotonic() < deadline:
-        _collect(stack, submitted_at, latencies, failed, lock)
         time.sleep(POLL_S)
+    finished.set()
+    reader.join()
     client.close()
     values = list(latencies.values())
     stored_times = [submitted_at[i] + latencies[i] for i in latencies]
     span = max(stored_times) - start if stored_times else float("nan")
     return {
         "submit_span_s": round(last_submit - start, 2),
-        "offered_rate": round(cars / (last_submit - start), 3) if cars > 1 else None,
+        "offered_rate": round((cars - 1) / (last_submit - start), 3) if cars > 1 else None,
         "sustained_rate": round(len(values) / span, 3) if values else None,
         "p50_s": statistics.median(values) if values else None,
         "p95_s": percentile(values, 0.95) if values else None,
@@ -106,10 +114,11 @@ def _collect(stack, submitted_at, latencies, failed, lock) -> None:
         done = db.execute(select(Inspection.id, Inspection.status).where(
             Inspection.id.in_(waiting), Inspection.status != "queued")).all()
     now = time.monotonic()
-    for inspection_id, status in done:
-        latencies[inspection_id] = now - submitted_at[inspection_id]
-        if status == "failed":
-            failed.add(inspection_id)
+    with lock:
+        for inspection_id, status in done:
+            latencies[inspection_id] = now - submitted_at[inspection_id]
+            if status == "failed":
+                failed.add(inspection_id)
 
 
 def format_load(r: dict) -> str:
