@@ -57,6 +57,7 @@ class TwinCamera:
         self.station = station or default_station()
         self.workers = workers
         self._set: Path | None = None
+        self._truth: dict[str, dict] = {}
 
     def truth_path(self) -> Path:
         """The field set the cars come from (rendered on first use, about 2 s CPU per frame)."""
@@ -69,8 +70,10 @@ class TwinCamera:
         return [(code, k) for code in MODELS for k in range(self.count)]
 
     def truth(self, model_code: str, index: int, position: str) -> dict:
-        name = f"{position}_{model_code}_{index:05d}"
-        return next(t for t in read_truth(self.truth_path()) if Path(t["image"]).stem == name)
+        """The set's ground-truth line of the car's wheel."""
+        if not self._truth:
+            self._truth = {Path(t["image"]).stem: t for t in read_truth(self.truth_path())}
+        return self._truth[f"{position}_{model_code}_{index:05d}"]
 
     def frame(self, model_code: str, index: int, position: str) -> Shot:
         """The car's wheel at this camera's settings (the set's own file at the defaults)."""

@@ -1,0 +1,1 @@
+"""The station-side agent: cameras, trigger, disk spool and ordered replay to the inspection API."""

@@ -81,7 +81,9 @@ class Spool:
         """Write a car (form fields + (position, data, media type) frames) durably; returns it queued."""
         seq = self._next
         self._next += 1
-        (self.root / "sequence").write_text(str(seq))
+        counter = self.root / "sequence"
+        counter.with_suffix(".tmp").write_text(str(seq))
+        counter.with_suffix(".tmp").replace(counter)
         name = f"{seq:012d}-{meta['idempotency_key']}"
         work = self.tmp / name
         work.mkdir()
