@@ -91,12 +91,13 @@ def _drive(stack: ServiceStack, key: str, requests, cars: int, rate: float, rng:
     reader.join()
     client.close()
     values = list(latencies.values())
-    stored_times = [submitted_at[i] + latencies[i] for i in latencies]
-    span = max(stored_times) - start if stored_times else float("nan")
+    stored_times = sorted(submitted_at[i] + latencies[i] for i in latencies)
+    # results per second between the first and the last stored: the rate the service kept up
+    span = stored_times[-1] - stored_times[0] if len(stored_times) > 1 else float("nan")
     return {
         "submit_span_s": round(last_submit - start, 2),
         "offered_rate": round((cars - 1) / (last_submit - start), 3) if cars > 1 else None,
-        "sustained_rate": round(len(values) / span, 3) if values else None,
+        "sustained_rate": round((len(values) - 1) / span, 3) if len(values) > 1 else None,
         "p50_s": statistics.median(values) if values else None,
         "p95_s": percentile(values, 0.95) if values else None,
         "p99_s": percentile(values, 0.99) if values else None,
