@@ -25,8 +25,9 @@ from workers.vision.focus import focus_score
 
 SHOTS_PER_WHEEL = 3
 BACKOFF_S = (0.5, 5.0)  # first and longest wait between tries while the API is unreachable
-# answers that say "this car will never be accepted as sent": set it aside, go on with the next
-REFUSED = {400, 404, 409, 410, 413, 415, 422}
+# answers that say "this car will never be accepted as sent": set it aside, go on with the next.
+# Not 404/401/403: a wrong URL or key is the agent's configuration to fix, and the cars wait for it.
+REFUSED = {400, 409, 413, 415, 422}
 
 
 @dataclass
@@ -108,7 +109,7 @@ class Agent:
             self.echo(f"capture: car {car.meta['form']['vin']} refused ({resp.status_code} {body.get('code')}: "
                       f"{body.get('message')}); kept in {where}")
             return "refused"
-        # 401/403 (a key to fix), 408, 429, 5xx: the car waits in the spool
+        # 401/403/404 (a key or URL to fix), 408, 429, 5xx: the car waits in the spool
         self.stats.last_error = f"HTTP {resp.status_code} {body.get('code')}: {body.get('message')}"
         return "retry"
 
