@@ -15,7 +15,8 @@ Per fault a burst of cars goes through the agent while the fault strikes:
 
 Then it waits for every car and counts: submitted (cars the agent captured), stored (cars with a
 stored result), duplicated (a second inspection of a car, a second result of a wheel, a second
-webhook of an inspection), webhooks (inspections the receiver got). Nothing is asserted here.
+webhook of an inspection), webhooks (inspections the receiver got), and requeued (cars whose
+message the sweeper sent again, lost with the worker or the broker). Nothing is asserted here.
 """
 
 from __future__ import annotations
@@ -151,7 +152,7 @@ def _run_fault(fault, prefix, stack, redis, pg, receiver, camera, config, folder
     result = {"fault": fault, "submitted": len(captured), "stored": counts["stored"], "duplicated": duplicated,
               "webhooks": len(hooks), "lost": len(captured) - counts["stored"], "settled": settle,
               "seconds": round(time.monotonic() - t0, 1), "agent_retries": agent.stats.retries,
-              "agent_repeats": agent.stats.repeats}
+              "agent_repeats": agent.stats.repeats, "requeued": _requeued(stack, prefix, config.lost_after_s)}
     if fault == "stop_api":
         result["spooled_during_outage"] = spooled_during_outage
         result["replayed_in_order"] = _in_capture_order(stack, captured)
@@ -165,6 +166,14 @@ def _webhooks(receiver: Receiver, prefix: str) -> dict[str, int]:
         if doc["vin"].startswith(prefix):
             counts[doc["id"]] = counts.get(doc["id"], 0) + 1
     return counts
+
+
+def _requeued(stack: ServiceStack, prefix: str, lost_after_s: float) -> int:
+    """Cars the sweeper queued again (their message lost): queued last well after they were stored."""
+    with stack.sessions() as db:
+        rows = db.execute(select(Inspection.submitted_at, Inspection.enqueued_at).where(
+            Inspection.vin.like(f"{prefix}%"), Inspection.enqueued_at.is_not(None))).all()
+    return sum((enqueued - submitted).total_seconds() >= lost_after_s for submitted, enqueued in rows)
 
 
 def _in_capture_order(stack: ServiceStack, captured: list[str]) -> bool:
@@ -189,8 +198,9 @@ def _wait(predicate, timeout_s: float, what: str | None) -> bool:
 
 
 def format_faults(results: list[dict]) -> str:
-    lines = [f"{'fault':<18}{'submitted':>10}{'stored':>8}{'duplicated':>11}{'webhooks':>9}{'lost':>6}{'seconds':>9}"]
+    lines = [f"{'fault':<18}{'submitted':>10}{'stored':>8}{'duplicated':>11}{'webhooks':>9}{'lost':>6}"
+             f"{'requeued':>9}{'seconds':>9}"]
     for r in results:
         lines.append(f"{r['fault']:<18}{r['submitted']:>10}{r['stored']:>8}{r['duplicated']:>11}{r['webhooks']:>9}"
-                     f"{r['lost']:>6}{r['seconds']:>9}")
+                     f"{r['lost']:>6}{r['requeued']:>9}{r['seconds']:>9}")
     return "\n".join(lines)
