@@ -16,7 +16,8 @@ Per fault a burst of cars goes through the agent while the fault strikes:
 Then it waits for every car and counts: submitted (cars the agent captured), stored (cars with a
 stored result), duplicated (a second inspection of a car, a second result of a wheel, a second
 webhook of an inspection), webhooks (inspections the receiver got), and requeued (cars whose
-message the sweeper sent again, lost with the worker or the broker). Nothing is asserted here.
+message the sweeper sent again: lost with the worker or the broker, or waiting behind others
+longer than lost_after_s; a repeat must not count twice). Nothing is asserted here.
 """
 
 from __future__ import annotations
@@ -169,7 +170,7 @@ def _webhooks(receiver: Receiver, prefix: str) -> dict[str, int]:
 
 
 def _requeued(stack: ServiceStack, prefix: str, lost_after_s: float) -> int:
-    """Cars the sweeper queued again (their message lost): queued last well after they were stored."""
+    """Cars the sweeper queued again: queued last lost_after_s or more after they were stored."""
     with stack.sessions() as db:
         rows = db.execute(select(Inspection.submitted_at, Inspection.enqueued_at).where(
             Inspection.vin.like(f"{prefix}%"), Inspection.enqueued_at.is_not(None))).all()
