@@ -120,7 +120,7 @@ def test_zero_length_and_unnamed_parts(client, tokens, twin_car):
         assert resp.json()["field"] in ("FL", "XX")
     raw = client.post("/api/v1/inspections", content=b"--x\r\n\r\n", headers={
         **bearer(tokens["station"]), "content-type": "multipart/form-data; boundary=x"})
-    assert 400 <= raw.status_code < 500, raw.text
+    assert 400 <= raw.status_code < 500 and raw.json()["code"], raw.text
 
 
 RECIPE = {"format": "wheelarch.vehicle_model/1", "code": "HX", "name": "Hostile", "body": "sedan",
@@ -178,3 +178,10 @@ def test_a_frame_the_api_takes_but_the_pipeline_cannot_measure_is_stored_as_a_re
     for pos in ("FL", "RR"):
         assert wheels[pos]["status"] == "rejected" and wheels[pos]["reason"] and wheels[pos]["arch_height_mm"] is None
     assert wheels["FR"]["status"] == "ok"
+
+
+def test_a_text_field_of_megabytes_is_refused(client, tokens, twin_car):
+    data, files = car_form(twin_car, vin="WHOSTILEHUGEMETA")
+    data["operator"] = "o" * (2 * 1024 * 1024)
+    resp = client.post("/api/v1/inspections", data=data, files=files, headers=bearer(tokens["station"]))
+    assert resp.status_code == 400 and resp.json()["code"] == "invalid_multipart", resp.text[:300]

@@ -13,6 +13,7 @@ from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import JSONResponse
 from sqlalchemy import and_, or_, select
 from sqlalchemy.orm import Session, selectinload
+from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from backend.api.deps import allow, get_db
 from backend.errors import APIError
@@ -47,6 +48,7 @@ _UPLOAD_DOC = {
     },
     "responses": {"202": {"description": "accepted; measuring is queued"},
                   "200": {"description": "a repeat of an earlier request (same Idempotency-Key)"},
+                  "400": {"description": "invalid_multipart"},
                   "413": {"description": "upload_too_large"}, "415": {"description": "not multipart"},
                   "422": {"description": "missing_field, invalid_field, unknown_model, unknown_station, "
                                          "unknown_position, missing_frames, too_many_frames, not_an_image, "
@@ -74,7 +76,12 @@ async def submit_inspection(
     if not request.headers.get("content-type", "").startswith("multipart/form-data"):
         raise APIError(415, "unsupported_media_type", "send multipart/form-data (metadata fields and frame files)")
     items: list[tuple[str, str | FilePart]] = []
-    form = await request.form(max_files=4 * state.settings.max_frames_per_wheel + 8, max_fields=32)
+    try:
+        # text fields are short (TEXT_FIELDS); a part of megabytes that is not a file is refused here
+        form = await request.form(max_files=4 * state.settings.max_frames_per_wheel + 8, max_fields=32,
+                                  max_part_size=64 * 1024)
+    except StarletteHTTPException as exc:  # the multipart body itself is malformed or over a limit
+        raise APIError(400, "invalid_multipart", str(exc.detail)) from None
     try:
         for name, value in form.multi_items():
             if isinstance(value, str):
