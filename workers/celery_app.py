@@ -27,6 +27,8 @@ def broker_options(settings: Settings) -> dict:
 
 def make_celery(settings: Settings) -> Celery:
     app = Celery("wheelarch", broker=settings.broker_url, set_as_current=False)
+    if settings.uses_filesystem_broker:
+        app.conf.broker_transport = "workers.fs_transport:Transport"  # atomic writes (see there)
     app.conf.update(
         broker_transport_options=broker_options(settings),
         broker_connection_retry_on_startup=True,
