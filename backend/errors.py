@@ -5,6 +5,7 @@ from __future__ import annotations
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from sqlalchemy.exc import DataError, DBAPIError, InterfaceError, OperationalError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 
@@ -34,9 +35,23 @@ def install_error_handlers(app: FastAPI) -> None:
             body = error_body(_STATUS_CODES.get(exc.status_code, f"http_{exc.status_code}"), str(exc.detail))
         return JSONResponse(body, status_code=exc.status_code, headers=exc.headers)
 
+    @app.exception_handler(DBAPIError)
+    async def _database(_request: Request, exc: DBAPIError):
+        if isinstance(exc, DataError):
+            # a value the database cannot hold (an id past its integer range, a NUL in a text):
+            # the request's fault, though no check before the database caught it
+            return JSONResponse(error_body("invalid_value", f"a value the database cannot store: {exc.orig}"),
+                                status_code=422)
+        if not exc.connection_invalidated and not isinstance(exc, (OperationalError, InterfaceError)):
+            raise exc
+        # the database restarting or out of reach: nothing was stored, the same request can be retried
+        return JSONResponse(error_body("database_unavailable", f"the database cannot be reached: {exc.orig}"),
+                            status_code=503, headers={"Retry-After": "2"})
+
     @app.exception_handler(RequestValidationError)
     async def _validation(_request: Request, exc: RequestValidationError):
         first = exc.errors()[0] if exc.errors() else {"loc": (), "msg": "invalid request"}
         loc = [str(p) for p in first.get("loc", ()) if p not in ("body", "query", "path", "header")]
         field = ".".join(loc) or None
-        return JSONResponse(error_body("invalid_field", first.get("msg", "invalid"), field), status_code=422)
+        code = "unknown_field" if first.get("type") == "extra_forbidden" else "invalid_field"
+        return JSONResponse(error_body(code, first.get("msg", "invalid"), field), status_code=422)

@@ -119,6 +119,44 @@ def service(
 
 
 @app.command()
+def load(
+    cars: Annotated[int, typer.Option("--cars", min=1)] = 120,
+    rate: Annotated[float, typer.Option("--rate", min=0.01, help="cars per second, offered whatever the service does")] = 1.0,
+    workers: Annotated[int, typer.Option("--workers", min=1)] = 2,
+    embedded: Annotated[bool, typer.Option("--embedded", help="SQLite + filesystem broker instead of Redis + PostgreSQL")] = False,
+    json_out: Annotated[Path | None, typer.Option("--json")] = None,
+) -> None:
+    """A sustained arrival rate: throughput, p50/p95/p99 submit -> result latency, errors."""
+    from bench.load import format_load, run_load
+
+    report = run_load(cars=cars, rate=rate, workers=workers, embedded=embedded)
+    typer.echo(format_load(report))
+    _write_json(report, json_out)
+
+
+@app.command()
+def faults(
+    cars: Annotated[int, typer.Option("--cars", min=2, help="cars per fault")] = 20,
+    api_stop_s: Annotated[float, typer.Option("--api-stop-s", min=1, help="how long the API stays down")] = 60.0,
+    only: Annotated[str | None, typer.Option("--only", help="comma-separated faults (default all five)")] = None,
+    json_out: Annotated[Path | None, typer.Option("--json")] = None,
+) -> None:
+    """Kill -9 a worker, restart Redis, PostgreSQL and the API, stop the API: submitted/stored/duplicated/webhooks."""
+    from bench.faults import FAULTS, FaultConfig, format_faults, run_faults
+
+    chosen = tuple(f.strip() for f in only.split(",")) if only else FAULTS
+    try:
+        results = run_faults(FaultConfig(cars=cars, api_stop_s=api_stop_s), chosen, echo=typer.echo)
+    except ValueError as exc:
+        fail(str(exc))
+    typer.echo(format_faults(results))
+    if json_out is not None:
+        json_out.parent.mkdir(parents=True, exist_ok=True)
+        json_out.write_text(json.dumps(results, indent=2) + "\n")
+        typer.echo(f"wrote {json_out}")
+
+
+@app.command()
 def spc(
     n: Annotated[int, typer.Option("--n", min=10, help="stored heights of the one model/position")] = 100_000,
     repeats: Annotated[int, typer.Option("--repeats", min=1)] = 15,

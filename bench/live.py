@@ -13,18 +13,11 @@ from __future__ import annotations
 
 import os
 import statistics
-import subprocess
-import sys
-import tempfile
-import time
-import uuid
 from datetime import UTC, datetime
 from pathlib import Path
 
 import httpx
 from sqlalchemy import select
-
-from backend.settings import Settings
 
 CHROMIUM = "/usr/bin/chromium"
 # notes when the live view shows a car: {id, at} with at in ms since 1970 (Date.now())
@@ -58,41 +51,20 @@ def log_in(page, url: str, username: str, password: str, route: str = "live") ->
 
 
 def run_live_bench(cars: int = 25, echo=print) -> dict:
-    import psycopg
     from playwright.sync_api import sync_playwright
 
-    from backend.db import make_engine, make_sessionmaker
     from backend.line import post_car, render_line_set, twin_cars
-    from backend.migrate import upgrade
     from backend.models import Event
-    from backend.seed import save_credentials, seed_twin
-    from bench.service import PG_ADMIN, REDIS_URL, REPO, _env, _free_port, _percentile, _wait_ready
+    from bench.service import percentile
+    from bench.stack import ServiceStack
 
     line_cars = twin_cars(render_line_set())
-    tmp = Path(tempfile.mkdtemp(prefix="wheelarch-bench-live-"))
-    db_name = f"wheelarch_bench_live_{uuid.uuid4().hex[:8]}"
-    with psycopg.connect(PG_ADMIN, autocommit=True) as conn:
-        conn.execute(f'CREATE DATABASE "{db_name}"')
-    settings = Settings(data_dir=tmp, database_url=f"postgresql+psycopg://postgres@127.0.0.1:5432/{db_name}",
-                        broker_url=REDIS_URL, queue_prefix=f"wheelarch-bench-{uuid.uuid4().hex[:8]}")
-    upgrade(settings.sqlalchemy_url)
-    engine = make_engine(settings.sqlalchemy_url)
-    sessions = make_sessionmaker(engine)
-    with sessions() as db:
-        creds = seed_twin(db)
-    save_credentials(tmp, creds)
-    port = _free_port()
-    url = f"http://127.0.0.1:{port}"
-    exe = [sys.executable, "-m", "wheelarch.cli"]
-    logs = open(tmp / "processes.log", "wb")
-    procs = [subprocess.Popen(exe + ["serve", "--port", str(port)], env=_env(settings), cwd=REPO, stdout=logs,
-                              stderr=subprocess.STDOUT),
-             subprocess.Popen(exe + ["worker", "--loglevel", "WARNING"], env=_env(settings), cwd=REPO, stdout=logs,
-                              stderr=subprocess.STDOUT)]
+    stack = ServiceStack()
     shown: dict[str, float] = {}
     posted: list[str] = []
     try:
-        _wait_ready(url, procs)
+        stack.start(workers=1)
+        url, creds = stack.url, stack.creds
         with sync_playwright() as pw, httpx.Client(base_url=url, timeout=60,
                                                   headers={"Authorization": f"Bearer {creds['line_key']}"}) as client:
             browser = launch_chromium(pw)
@@ -109,29 +81,14 @@ def run_live_bench(cars: int = 25, echo=print) -> dict:
             for entry in page.evaluate("window.__shown"):
                 shown.setdefault(entry["id"], entry["at"])
             browser.close()
-        with sessions() as db:
+        with stack.sessions() as db:
             stored = {e.inspection_id: e.created_at.replace(tzinfo=UTC).timestamp() * 1000
                       for e in db.scalars(select(Event).where(Event.inspection_id.in_(posted)))}
     finally:
-        for p in procs:
-            p.terminate()
-        for p in procs:
-            try:
-                p.wait(timeout=30)
-            except subprocess.TimeoutExpired:
-                p.kill()
-        engine.dispose()
-        with psycopg.connect(PG_ADMIN, autocommit=True) as conn:
-            conn.execute(f'DROP DATABASE IF EXISTS "{db_name}" WITH (FORCE)')
-        import redis
-
-        client = redis.Redis.from_url(REDIS_URL)
-        keys = list(client.scan_iter(f"*{settings.queue_prefix}*"))
-        if keys:
-            client.delete(*keys)
+        stack.close()
     latencies = [(shown[i] - stored[i]) / 1000 for i in posted if i in shown and i in stored]
     return {"cars": len(posted), "measured": len(latencies), "database": "postgresql",
-            "median_s": statistics.median(latencies), "p95_s": _percentile(latencies, 0.95), "max_s": max(latencies),
+            "median_s": statistics.median(latencies), "p95_s": percentile(latencies, 0.95), "max_s": max(latencies),
             "min_s": min(latencies), "cpu_count": os.cpu_count(), "poll_s": _poll_s()}
 
 

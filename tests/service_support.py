@@ -18,10 +18,7 @@ import psycopg
 import pytest
 
 from backend.settings import Settings
-
-PG_ADMIN = os.environ.get("WHEELARCH_TEST_PG", "postgresql://postgres@127.0.0.1:5432/postgres")
-REDIS_URL = os.environ.get("WHEELARCH_TEST_REDIS", "redis://127.0.0.1:6379/0")
-REPO = Path(__file__).resolve().parents[1]
+from bench.stack import PG_ADMIN, REDIS_URL, REPO, free_port
 
 
 def create_database(prefix: str = "wheelarch_test") -> tuple[str, str]:
@@ -175,13 +172,6 @@ def stop_process(proc: subprocess.Popen) -> int:
         return proc.wait()
 
 
-
-def free_port() -> int:
-    import socket
-
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def start_api(settings: Settings, log_path: Path, env: dict[str, str] | None = None) -> tuple[subprocess.Popen, str]:
