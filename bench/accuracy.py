@@ -28,6 +28,7 @@ class FrameOutcome:
     measured_mm: float | None  # None: rejected
     raw_mm: float | None
     reason: str | None
+    localiser: str | None = None  # which hub localiser answered
 
 
 def error_stats(outcomes: list[FrameOutcome]) -> dict:
@@ -46,8 +47,9 @@ def error_stats(outcomes: list[FrameOutcome]) -> dict:
     return stats
 
 
-def measure_truth_file(truth_path: Path, method: str, progress: bool = False, desc: str = "measuring") -> list[FrameOutcome]:
-    """Measure every frame listed in a ground-truth file with one method."""
+def measure_truth_file(truth_path: Path, method: str, progress: bool = False, desc: str = "measuring",
+                       localiser=None) -> list[FrameOutcome]:
+    """Measure every frame listed in a ground-truth file with one method (and hub localiser)."""
     folder = truth_path.parent
     lines = [json.loads(line) for line in truth_path.read_text().splitlines() if line.strip()]
     stations, models, prepared = {}, {}, {}
@@ -65,7 +67,8 @@ def measure_truth_file(truth_path: Path, method: str, progress: bool = False, de
         if key not in prepared:
             prepared[key] = prepare(camera, method)
         model = models[models_file][line["model"]]
-        result = measure_with(method, read_image(folder / line["image"]), prepared[key], model, line["camera"])
+        result = measure_with(method, read_image(folder / line["image"]), prepared[key], model, line["camera"],
+                              localiser)
         outcomes.append(
             FrameOutcome(
                 model=line["model"],
@@ -74,13 +77,14 @@ def measure_truth_file(truth_path: Path, method: str, progress: bool = False, de
                 measured_mm=result.arch_height_mm if result.ok else None,
                 raw_mm=result.arch_height_raw_mm if result.ok else None,
                 reason=result.reason,
+                localiser=result.localiser,
             )
         )
     return outcomes
 
 
 def measure_bursts(truth_path: Path, method: str, burst: int, progress: bool = False,
-                   desc: str = "measuring") -> list[FrameOutcome]:
+                   desc: str = "measuring", localiser=None) -> list[FrameOutcome]:
     """Consecutive groups of `burst` frames of one wheel (one station, camera and model), each
     combined into one measurement."""
     folder = truth_path.parent
@@ -93,7 +97,7 @@ def measure_bursts(truth_path: Path, method: str, burst: int, progress: bool = F
     for start in tqdm(range(0, len(lines) - burst + 1, burst), desc=desc, disable=not progress, unit="measurement"):
         group = lines[start:start + burst]
         frames = [read_image(folder / line["image"]) for line in group]
-        result, _ = measure_wheel_with(method, frames, prepared, model, first["camera"])
+        result, _ = measure_wheel_with(method, frames, prepared, model, first["camera"], localiser)
         outcomes.append(FrameOutcome(
             model=first["model"], camera=first["camera"],
             true_mm=float(np.mean([line["arch_height_mm"] for line in group])),
@@ -121,21 +125,30 @@ def apply_paper_correction(outcomes: list[FrameOutcome], calibration: list[Frame
     return corrections
 
 
-def run_accuracy(scenario: str, per_model: int, method: str = "default", seed: int = 0, progress: bool = True) -> dict:
+def run_accuracy(scenario: str, per_model: int, method: str = "default", seed: int = 0, progress: bool = True,
+                 localiser: str = "detector") -> dict:
     from sim.dataset import render_set
 
     per_camera = max(1, math.ceil(per_model / POSITIONS_PER_MODEL))
     truth = render_set(scenario, per_camera, seed=seed, progress=progress, workers=RENDER_WORKERS)
-    return evaluate_truth_file(truth, method, scenario=scenario, seed=seed, progress=progress)
+    return evaluate_truth_file(truth, method, scenario=scenario, seed=seed, progress=progress, localiser=localiser)
 
 
 def evaluate_truth_file(truth: Path, method: str = "default", scenario: str | None = None, seed: int = 0,
-                        progress: bool = True) -> dict:
+                        progress: bool = True, localiser: str = "detector") -> dict:
     """Measure the frames of any ground-truth file (the twin's or another renderer's) and score them."""
-    outcomes = measure_truth_file(truth, method, progress=progress, desc=f"{scenario or truth.parent.name}/{method}")
-    report = {"scenario": scenario or str(truth), "method": method}
+    from workers.localisers import make_localiser
+
+    hub = make_localiser(localiser)
+    outcomes = measure_truth_file(truth, method, progress=progress, desc=f"{scenario or truth.parent.name}/{method}",
+                                  localiser=hub)
+    report = {"scenario": scenario or str(truth), "method": method, "localiser": localiser}
+    answered: dict[str, int] = {}
+    for o in outcomes:
+        answered[o.localiser or "none"] = answered.get(o.localiser or "none", 0) + 1
+    report["hub_answered_by"] = answered
     if method == "paper":
-        corr = apply_paper_correction(outcomes, _paper_calibration(seed, progress))
+        corr = apply_paper_correction(outcomes, _paper_calibration(seed, progress, hub))
         report["paper_correction"] = {cam: {"k1": k1, "b": b} for cam, (k1, b) in corr.items()}
     report["overall"] = error_stats(outcomes)
     report["per_model"] = {m: error_stats([o for o in outcomes if o.model == m]) for m in sorted({o.model for o in outcomes})}
@@ -147,16 +160,17 @@ def evaluate_truth_file(truth: Path, method: str = "default", scenario: str | No
     return report
 
 
-def _paper_calibration(seed: int, progress: bool) -> list[FrameOutcome]:
+def _paper_calibration(seed: int, progress: bool, localiser) -> list[FrameOutcome]:
     """Reference frames for the paper's linear correction: a separate field set."""
     from sim.dataset import render_set
 
     calib_truth = render_set("field", 3, seed=seed + 7919, progress=progress, workers=RENDER_WORKERS)
-    return measure_truth_file(calib_truth, "paper", progress=progress, desc="paper calibration")
+    return measure_truth_file(calib_truth, "paper", progress=progress, desc="paper calibration", localiser=localiser)
 
 
 def run_repeatability(repeat: int, method: str = "default", seed: int = 0, tolerance_mm: float = 1.0,
-                      model_code: str = "A", position: str = "FL", burst: int = 1, progress: bool = True) -> dict:
+                      model_code: str = "A", position: str = "FL", burst: int = 1, progress: bool = True,
+                      localiser: str = "detector") -> dict:
     """Type-1 gauge study (VDA 5 / MSA): one car measured `repeat` times, differing only in noise and light.
 
     Each measurement is made from `burst` frames of the wheel, combined as the method combines a
@@ -164,11 +178,13 @@ def run_repeatability(repeat: int, method: str = "default", seed: int = 0, toler
     T = 2 * tolerance.
     """
     from sim.dataset import render_repeat_set
+    from workers.localisers import make_localiser
 
+    hub = make_localiser(localiser)
     truth = render_repeat_set(repeat * burst, seed=seed, model_code=model_code, position=position, progress=progress)
-    outcomes = measure_bursts(truth, method, burst, progress=progress, desc=f"repeat/{method}")
+    outcomes = measure_bursts(truth, method, burst, progress=progress, desc=f"repeat/{method}", localiser=hub)
     if method == "paper":
-        apply_paper_correction(outcomes, _paper_calibration(seed, progress))
+        apply_paper_correction(outcomes, _paper_calibration(seed, progress, hub))
     from backend.spc import type1_study
 
     heights = np.array([o.measured_mm for o in outcomes if o.measured_mm is not None])
@@ -176,6 +192,7 @@ def run_repeatability(repeat: int, method: str = "default", seed: int = 0, toler
     study = type1_study(heights, true_mm, 2 * tolerance_mm)  # K = 20 % of T, as VDA 5 / MSA
     report = {
         "method": method,
+        "localiser": localiser,
         "n": len(outcomes),
         "rejected": len(outcomes) - len(heights),
         "true_mm": true_mm,
@@ -193,7 +210,7 @@ def run_repeatability(repeat: int, method: str = "default", seed: int = 0, toler
 
 
 def format_table(report: dict) -> str:
-    rows = [f"scenario {report['scenario']}  method {report['method']}",
+    rows = [f"scenario {report['scenario']}  method {report['method']}  localiser {report.get('localiser', 'classical')}",
             f"{'model':<8}{'N':>6}{'rej':>6}{'MAE mm':>10}{'max mm':>10}{'SD mm':>10}{'bias mm':>10}"]
     for name, s in [*report["per_model"].items(), ("overall", report["overall"])]:
         rows.append(
@@ -202,4 +219,6 @@ def format_table(report: dict) -> str:
         )
     if report.get("rejections"):
         rows.append("rejections: " + ", ".join(f"{k} {v}" for k, v in sorted(report["rejections"].items())))
+    if report.get("hub_answered_by"):
+        rows.append("hub found by: " + ", ".join(f"{k} {v}" for k, v in sorted(report["hub_answered_by"].items())))
     return "\n".join(rows)

@@ -27,6 +27,11 @@ class Method(str, Enum):
     paper = "paper"
 
 
+class Localiser(str, Enum):
+    detector = "detector"
+    classical = "classical"
+
+
 def _single_thread() -> None:
     # one worker core: keep BLAS/OpenMP pools from borrowing the other core
     for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
@@ -52,20 +57,21 @@ def accuracy(
     burst: Annotated[int, typer.Option("--burst", min=1, help="Gauge study: frames per measurement, combined.")] = 1,
     seed: Annotated[int, typer.Option("--seed")] = 0,
     json_out: Annotated[Path | None, typer.Option("--json", help="Write the report as JSON here.")] = None,
+    localiser: Annotated[Localiser, typer.Option("--localiser", help="hub localiser (accuracy runs)")] = Localiser.detector,
 ) -> None:
     """Errors against the twin's ground truth per model (the paper's Table 4), or a gauge study."""
     from bench.accuracy import format_table, run_accuracy, run_repeatability
 
     _single_thread()
     if repeat is not None:
-        report = run_repeatability(repeat, method=method.value, seed=seed, burst=burst)
+        report = run_repeatability(repeat, method=method.value, seed=seed, burst=burst, localiser=localiser.value)
         typer.echo(
             f"type-1 gauge study, method {report['method']}, {burst} frame(s) per measurement: "
             f"n {report['n']}, rejected {report['rejected']}, "
             f"SD {report['sd_mm']:.4f} mm, bias {report['bias_mm']:+.4f} mm, Cg {report['cg']:.2f}, Cgk {report['cgk']:.2f}"
         )
     else:
-        report = run_accuracy(scenario.value, per_model, method=method.value, seed=seed)
+        report = run_accuracy(scenario.value, per_model, method=method.value, seed=seed, localiser=localiser.value)
         typer.echo(format_table(report))
     _write_json(report, json_out)
 
@@ -75,6 +81,7 @@ def evaluate(
     truth: Annotated[Path, typer.Argument(help="Ground-truth file (interfaces.md lines) beside its images.")],
     method: Annotated[Method, typer.Option("--method")] = Method.default,
     json_out: Annotated[Path | None, typer.Option("--json")] = None,
+    localiser: Annotated[Localiser, typer.Option("--localiser", help="hub localiser")] = Localiser.detector,
 ) -> None:
     """Measure the frames of a ground-truth file from any renderer and score them per model."""
     from bench.accuracy import evaluate_truth_file, format_table
@@ -82,7 +89,7 @@ def evaluate(
     if not truth.is_file():
         fail(f"{truth}: ground-truth file not found")
     _single_thread()
-    report = evaluate_truth_file(truth, method=method.value)
+    report = evaluate_truth_file(truth, method=method.value, localiser=localiser.value)
     typer.echo(format_table(report))
     _write_json(report, json_out)
 

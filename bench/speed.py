@@ -34,11 +34,15 @@ def run_speed(frames: int, seed: int = 0, progress: bool = True) -> dict:
     station = load_station(folder / lines[0]["station"])
     models = load_vehicle_models(folder / "models.json")
     images = [read_image(folder / line["image"]) for line in lines]
-    report: dict = {"frames": len(lines), "threads": 1}
+    from workers.localisers import make_localiser
+
+    hub = make_localiser("detector")  # what workers measure with
+    report: dict = {"frames": len(lines), "threads": 1, "localiser": "detector"}
     methods = ("default", "paper")
     prepared = {m: {pos: prepare(cam, m) for pos, cam in station.cameras.items()} for m in methods}
     for method in methods:  # one untimed warm-up frame per method (imports, allocator)
-        measure_with(method, images[0], prepared[method][lines[0]["camera"]], models[lines[0]["model"]], lines[0]["camera"])
+        measure_with(method, images[0], prepared[method][lines[0]["camera"]], models[lines[0]["model"]], lines[0]["camera"],
+                     hub)
     # both methods on each frame in turn, first one then the other, so that a slower stretch of
     # the machine (a busy neighbour, a clock change) falls on both and the ratio stays fair
     totals = {m: [] for m in methods}
@@ -46,7 +50,8 @@ def run_speed(frames: int, seed: int = 0, progress: bool = True) -> dict:
     for k, (line, image) in enumerate(tqdm(list(zip(lines, images)), desc="speed", disable=not progress, unit="frame")):
         for method in (methods if k % 2 == 0 else methods[::-1]):
             t0 = time.perf_counter()
-            result = measure_with(method, image, prepared[method][line["camera"]], models[line["model"]], line["camera"])
+            result = measure_with(method, image, prepared[method][line["camera"]], models[line["model"]], line["camera"],
+                                  hub)
             totals[method].append((time.perf_counter() - t0) * 1e3)
             for stage, ms in result.timings_ms.items():
                 if stage != "total":

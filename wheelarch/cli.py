@@ -35,9 +35,14 @@ def measure(
     model_code: Annotated[str | None, typer.Option("--model-code", help="Recipe code when the file holds several.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="One JSON object per image, one per line.")] = False,
     method: Annotated[Method, typer.Option("--method", help="default, or the paper's pipeline")] = Method.default,
+    localiser: Annotated[str, typer.Option("--localiser", help="hub localiser: detector (learned, classical "
+                                                               "fallback) or classical")] = "detector",
+    detector_model: Annotated[Path | None, typer.Option("--detector-model", help="ONNX hub detector "
+                                                                                 "(default: the shipped one)")] = None,
 ) -> None:
     """Measure the arch height in each image (exit 0: all measured, 1: any rejected, 2: bad input)."""
     from wheelarch.files import InputFileError, load_station, load_vehicle_models, pick_vehicle_model, read_image
+    from workers.localisers import LOCALISERS, make_localiser
     from workers.vision.methods import measure_with, prepare
     from workers.vision.result import rejected
 
@@ -49,6 +54,12 @@ def measure(
         fail(str(exc))
     if camera not in st.cameras:
         fail(f"{station}: no camera '{camera}' (has {', '.join(st.cameras)})")
+    if localiser not in LOCALISERS:
+        fail(f"--localiser: unknown '{localiser}' (expected one of {', '.join(LOCALISERS)})")
+    try:
+        hub_localiser = make_localiser(localiser, detector_model)
+    except InputFileError as exc:
+        fail(str(exc))
     prepared = prepare(st.cameras[camera], method.value)
     any_rejected = False
     for path in images:
@@ -57,7 +68,7 @@ def measure(
         except ValueError as exc:
             result = rejected("unreadable_image", f"{path}: {exc}", method=method.value)
         else:
-            result = measure_with(method.value, image, prepared, model, camera)
+            result = measure_with(method.value, image, prepared, model, camera, hub_localiser)
         any_rejected |= not result.ok
         line = result.to_json(str(path))
         if as_json:
@@ -78,12 +89,14 @@ def _mount_subcommands() -> None:
     from backend.cli import db_app, line, serve, worker
     from backend.spc_cli import app as spc_app
     from bench.cli import app as bench_app
+    from detector.cli import app as detector_app
     from sim.cli import app as sim_app
     from wheelarch.calibrate_cli import app as calibrate_app
 
     app.add_typer(sim_app, name="sim", help="The station's digital twin: render frames with exact ground truth.")
     app.add_typer(bench_app, name="bench", help="Accuracy, repeatability and speed benchmarks.")
     app.add_typer(calibrate_app, name="calibrate", help="Station commissioning: intrinsics from board views.")
+    app.add_typer(detector_app, name="detector", help="The learned hub detector: train, export, evaluate.")
     app.add_typer(db_app, name="db", help="Database migrations and first-run contents.")
     app.add_typer(spc_app, name="spc", help="Control charts, rules and capability of any CSV column.")
     app.command(help="Run the inspection service API (--embedded: the whole service, nothing to install).")(serve)

@@ -24,8 +24,9 @@ from backend.webhooks import attempt_delivery, queue_deliveries
 from wheelarch.files import decode_image
 from workers.celery_app import MEASURE_TASK, WEBHOOK_TASK, app, send_measure, send_webhook
 from workers.vision.config import parse_camera, parse_vehicle_model
+from workers.localisers import make_localiser
 from workers.vision.methods import prepare
-from workers.vision.pipeline import PreparedCamera, measure_wheel
+from workers.vision.pipeline import PreparedCamera, Settings, measure_wheel
 from workers.vision.result import Measurement
 
 TRANSIENT = (DatabaseError, InterfaceError, BrokerError)
@@ -35,6 +36,7 @@ TRANSIENT = (DatabaseError, InterfaceError, BrokerError)
 _prepared: dict[int, PreparedCamera] = {}
 _DECODE_POOL = ThreadPoolExecutor(max_workers=2, thread_name_prefix="decode")
 _sessions = None
+_measure_settings: Settings | None = None
 
 
 def sessions():
@@ -42,6 +44,14 @@ def sessions():
     if _sessions is None:
         _sessions = make_sessionmaker(make_engine(get_settings().sqlalchemy_url))
     return _sessions
+
+
+def measure_settings() -> Settings:
+    """The learned hub detector with its classical fallback, loaded once per worker process."""
+    global _measure_settings
+    if _measure_settings is None:
+        _measure_settings = Settings(localiser=make_localiser("detector"))
+    return _measure_settings
 
 
 def prepared_camera(calibration: Calibration) -> PreparedCamera:
@@ -118,7 +128,8 @@ def process_inspection(inspection_id: str, store: FrameStore) -> list[int]:
         for pos, frames in by_position.items():
             images = [decoded[(pos, f.index)][0] for f in frames]
             decode_ms = sum(decoded[(pos, f.index)][1] for f in frames)
-            combined, per_frame = measure_wheel(images, prepared_camera(calibrations[pos]), model, pos)
+            combined, per_frame = measure_wheel(images, prepared_camera(calibrations[pos]), model, pos,
+                                                measure_settings())
             wheels[pos] = (combined, per_frame, decode_ms)
         failure = None
     except (OSError, ValueError) as exc:  # a frame missing or damaged on disk: nothing to measure

@@ -9,6 +9,7 @@ import numpy as np
 from workers.vision import paper, pipeline
 from workers.vision.config import VehicleModel
 from workers.vision.geometry import Camera
+from workers.vision.hub import HubLocaliser
 from workers.vision.result import Measurement
 
 METHODS = ("default", "paper")
@@ -21,16 +22,23 @@ def prepare(camera: Camera, method: str = "default") -> Any:
     return pipeline.prepare_camera(camera)
 
 
-def measure_with(method: str, image: np.ndarray, prepared: Any, model: VehicleModel, position: str) -> Measurement:
+def measure_with(method: str, image: np.ndarray, prepared: Any, model: VehicleModel, position: str,
+                 localiser: HubLocaliser | None = None) -> Measurement:
+    """localiser None: the classical one (callers that measure for real pass the detector)."""
     if method == "paper":
-        return paper.measure_frame_paper(image, prepared, model, position)
-    return pipeline.measure_frame(image, prepared, model, position)
+        return paper.measure_frame_paper(image, prepared, model, position, localiser=localiser)
+    return pipeline.measure_frame(image, prepared, model, position, _settings(localiser))
 
 
 def measure_wheel_with(
-    method: str, frames: list[np.ndarray], prepared: Any, model: VehicleModel, position: str
+    method: str, frames: list[np.ndarray], prepared: Any, model: VehicleModel, position: str,
+    localiser: HubLocaliser | None = None,
 ) -> tuple[Measurement, list[Measurement]]:
     """Several frames of one wheel, combined by each method's own rule: (combined, per frame)."""
     if method == "paper":
-        return paper.measure_wheel_paper(frames, prepared, model, position)
-    return pipeline.measure_wheel(frames, prepared, model, position)
+        return paper.measure_wheel_paper(frames, prepared, model, position, localiser=localiser)
+    return pipeline.measure_wheel(frames, prepared, model, position, _settings(localiser))
+
+
+def _settings(localiser: HubLocaliser | None) -> pipeline.Settings | None:
+    return pipeline.Settings(localiser=localiser) if localiser is not None else None

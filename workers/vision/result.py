@@ -60,7 +60,7 @@ class Measurement:
         """The `wheelarch measure --json` line of interfaces.md (a rejection never has a height)."""
         if not self.ok:
             return {"image": image, "status": "rejected", "reason": self.reason, "detail": self.detail,
-                    "method": self.method, "timings_ms": _rounded(self.timings_ms, 2)}
+                    "method": self.method, "localiser": self.localiser, "timings_ms": _rounded(self.timings_ms, 2)}
         return {
             "image": image,
             "status": "ok",

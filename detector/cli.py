@@ -1,0 +1,135 @@
+"""`wheelarch detector ...`: train the hub detector on labelled frames, export it, score it."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from wheelarch.console import fail
+
+app = typer.Typer(no_args_is_help=True, help="The learned hub detector: train (PyTorch), export (ONNX), evaluate.")
+
+
+def _load(sources: list[Path], split: str):
+    from detector.data import DataError, load_source
+
+    items = []
+    try:
+        for source in sources:
+            items += load_source(source, split)
+    except DataError as exc:
+        fail(str(exc))
+    return items
+
+
+def _has_split(source: Path, split: str) -> bool:
+    if source.suffix not in (".yaml", ".yml"):
+        return False
+    import yaml
+
+    try:
+        return split in (yaml.safe_load(source.read_text()) or {})
+    except (OSError, yaml.YAMLError):
+        return False
+
+
+@app.command()
+def train(
+    data: Annotated[list[Path], typer.Option("--data", help="YOLO folder (labels beside images or in labels/) or "
+                                                           "DATA.yaml; repeat for several")],
+    out: Annotated[Path, typer.Option("--out", help="model folder: model.pt, hub_detector.onnx, history.jsonl")],
+    epochs: Annotated[int, typer.Option("--epochs", min=1)] = 60,
+    val: Annotated[list[Path] | None, typer.Option("--val", help="validation folder/DATA.yaml (default: the "
+                                                                 "DATA.yaml's val split, else 10 % of --data)")] = None,
+    batch: Annotated[int, typer.Option("--batch", min=1)] = 16,
+    lr: Annotated[float, typer.Option("--lr")] = 3e-3,
+    patience: Annotated[int, typer.Option("--patience", min=1, help="early stop after N epochs without a better "
+                                                                    "validation loss")] = 10,
+    width: Annotated[int, typer.Option("--width", min=4, help="channels of the first full stage")] = 16,
+    seed: Annotated[int, typer.Option("--seed")] = 0,
+    threads: Annotated[int, typer.Option("--threads", min=1, help="torch CPU threads")] = 1,
+    steps: Annotated[int | None, typer.Option("--steps-per-epoch", min=1, help="default: one pass over --data")] = None,
+    progress: Annotated[bool, typer.Option("--progress/--no-progress")] = True,
+) -> None:
+    """Train from scratch on CPU with the paper's augmentations (+ blur, noise, dust); export to ONNX."""
+    import numpy as np
+
+    from detector.train import ONNX_FILE, TrainConfig
+    from detector.train import train as run_train
+
+    items = _load(data, "train")
+    if val:
+        val_items = _load(val, "val")
+    elif any(_has_split(d, "val") for d in data):
+        val_items = _load([d for d in data if _has_split(d, "val")], "val")
+    else:
+        if len(items) < 10:
+            fail(f"--data: {len(items)} labelled images; need 10 or more (or give --val)")
+        order = np.random.default_rng(seed).permutation(len(items))
+        n_val = max(1, len(items) // 10)
+        val_items = [items[i] for i in sorted(order[:n_val])]
+        items = [items[i] for i in sorted(order[n_val:])]
+    if not items or not val_items:
+        fail("--data/--val: no labelled images to train or validate on")
+    typer.echo(f"training on {len(items)} images, validating on {len(val_items)}")
+    config = TrainConfig(epochs=epochs, batch=batch, lr=lr, patience=patience, seed=seed, width=width,
+                         threads=threads, steps_per_epoch=steps, progress=progress)
+    result = run_train(items, val_items, out, config, echo=typer.echo)
+    typer.echo(f"best epoch {result['best_epoch']} (validation loss {result['best_val_loss']:.4f}); "
+               f"wrote {out / ONNX_FILE}")
+
+
+@app.command()
+def export(
+    model_dir: Annotated[Path, typer.Option("--model-dir", help="folder with model.pt from `detector train`")],
+    out: Annotated[Path | None, typer.Option("--out", help="ONNX file (default: MODEL_DIR/hub_detector.onnx)")] = None,
+) -> None:
+    """Export the trained checkpoint to ONNX (what workers run with onnxruntime)."""
+    from detector.train import CHECKPOINT, ONNX_FILE
+    from detector.train import export as run_export
+
+    checkpoint = model_dir / CHECKPOINT
+    if not checkpoint.is_file():
+        fail(f"{checkpoint}: no checkpoint (train first: wheelarch detector train --out {model_dir})")
+    path = run_export(checkpoint, out or model_dir / ONNX_FILE)
+    typer.echo(f"wrote {path} ({path.stat().st_size / 1e6:.2f} MB)")
+
+
+@app.command("eval")
+def evaluate_cmd(
+    data: Annotated[list[Path], typer.Option("--data", help="YOLO folder or DATA.yaml (its test split, else val); "
+                                                           "repeat for several")],
+    model: Annotated[Path | None, typer.Option("--model", help="ONNX file (default: the shipped detector)")] = None,
+    min_score: Annotated[float | None, typer.Option("--min-score", help="operating score for recall "
+                                                                        "(default: the localiser's)")] = None,
+    json_out: Annotated[Path | None, typer.Option("--json", help="write the report as JSON here")] = None,
+    progress: Annotated[bool, typer.Option("--progress/--no-progress")] = True,
+) -> None:
+    """mAP@0.5, mAP@0.5:0.95, recall, hub-centre error (full-res px), ms per frame on one core."""
+    import cv2
+
+    from detector.evaluate import evaluate, format_report
+    from wheelarch.files import InputFileError
+    from workers.localisers import DEFAULT_DETECTOR_MODEL, load_hub_detector
+    from workers.vision.detector import MIN_SCORE
+
+    cv2.setNumThreads(1)
+    items = []
+    for source in data:
+        items += _load([source], "test" if _has_split(source, "test") else "val")
+    if not items:
+        fail("--data: no images")
+    try:
+        detector = load_hub_detector(model or DEFAULT_DETECTOR_MODEL)
+    except InputFileError as exc:
+        fail(str(exc))
+    report = evaluate(detector, items, MIN_SCORE if min_score is None else min_score, progress=progress)
+    report["model"] = str(model or DEFAULT_DETECTOR_MODEL)
+    typer.echo(format_report(report))
+    if json_out is not None:
+        json_out.parent.mkdir(parents=True, exist_ok=True)
+        json_out.write_text(json.dumps(report, indent=2) + "\n")
+        typer.echo(f"wrote {json_out}")

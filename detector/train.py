@@ -1,0 +1,162 @@
+"""Training the hub detector from scratch on CPU, and exporting it to ONNX."""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from detector.data import LabelledImage, augment, to_input
+from detector.metrics import detection_report
+from detector.model import ExportedHubNet, HubNet, box_loss, focal_loss, targets
+from workers.vision.detector import INPUT_HEIGHT, INPUT_WIDTH, MIN_SCORE, Letterbox, decode
+
+CHECKPOINT = "model.pt"
+ONNX_FILE = "hub_detector.onnx"
+HISTORY = "history.jsonl"
+
+
+@dataclass
+class TrainConfig:
+    epochs: int = 60
+    batch: int = 16
+    lr: float = 3e-3
+    weight_decay: float = 1e-4
+    patience: int = 10  # epochs without a better validation loss before stopping
+    seed: int = 0
+    width: int = 16
+    threads: int = 1
+    steps_per_epoch: int | None = None  # None: one pass over the training images
+    progress: bool = True
+    extra: dict = field(default_factory=dict)
+
+
+def _seed(seed: int) -> None:
+    torch.manual_seed(seed)
+    np.random.seed(seed)
+
+
+def _batch(inputs: list[tuple[np.ndarray, np.ndarray]], index: np.ndarray, rng: np.random.Generator | None):
+    images, boxes = [], []
+    for i in index:
+        image, b = inputs[i]
+        if rng is not None:
+            image, b = augment(image, b, rng)
+        images.append(image)
+        boxes.append(torch.as_tensor(b, dtype=torch.float32))
+    x = torch.from_numpy(np.stack(images)[:, None].astype(np.float32) / 255.0)
+    return x, boxes
+
+
+def _loss(net: HubNet, x: torch.Tensor, boxes: list[torch.Tensor]) -> torch.Tensor:
+    logits, sides = net(x)
+    heat, target_box, weight = targets(boxes, logits.shape[-2], logits.shape[-1])
+    return focal_loss(logits, heat) + box_loss(sides, target_box, weight)
+
+
+@torch.no_grad()
+def validate(net: HubNet, inputs: list[tuple[np.ndarray, np.ndarray]], scales: list[Letterbox], batch: int = 16) -> dict:
+    """Validation loss and detection metrics (centre error in full-resolution px)."""
+    net.eval()
+    exported = ExportedHubNet(net).eval()
+    losses, preds, truths = [], [], []
+    for start in range(0, len(inputs), batch):
+        index = np.arange(start, min(start + batch, len(inputs)))
+        x, boxes = _batch(inputs, index, None)
+        losses.append(float(_loss(net, x, boxes)) * len(index))
+        heat, pred = exported(x)
+        for k, i in enumerate(index):
+            found, scores = decode(heat[k, 0].numpy(), pred[k].numpy())
+            preds.append((scales[i].to_full(found), scores))
+            truths.append(scales[i].to_full(inputs[i][1]))
+    net.train()
+    report = detection_report(preds, truths, MIN_SCORE)
+    report["loss"] = sum(losses) / len(inputs)
+    return report
+
+
+def prepare_inputs(items: list[LabelledImage], progress: bool) -> tuple[list, list[Letterbox]]:
+    from tqdm import tqdm
+
+    inputs, scales = [], []
+    for item in tqdm(items, desc="reading", unit="image", disable=not progress):
+        small, boxes, lb = to_input(item)
+        inputs.append((small, boxes))
+        scales.append(lb)
+    return inputs, scales
+
+
+def train(train_items: list[LabelledImage], val_items: list[LabelledImage], out: Path, config: TrainConfig,
+          echo=print) -> dict:
+    """Train, keep the checkpoint of the best validation loss, export it to ONNX; the history."""
+    from tqdm import tqdm
+
+    torch.set_num_threads(config.threads)
+    _seed(config.seed)
+    rng = np.random.default_rng(config.seed)
+    out.mkdir(parents=True, exist_ok=True)
+    train_inputs, _ = prepare_inputs(train_items, config.progress)
+    val_inputs, val_scales = prepare_inputs(val_items, config.progress)
+    net = HubNet(config.width)
+    steps = config.steps_per_epoch or math.ceil(len(train_inputs) / config.batch)
+    optimiser = torch.optim.AdamW(net.parameters(), lr=config.lr, weight_decay=config.weight_decay)
+    schedule = torch.optim.lr_scheduler.OneCycleLR(optimiser, config.lr, total_steps=config.epochs * steps, pct_start=0.1)
+    best, best_epoch, history = math.inf, -1, []
+    (out / HISTORY).write_text("")
+    for epoch in range(1, config.epochs + 1):
+        t0 = time.perf_counter()
+        order = rng.permutation(np.resize(np.arange(len(train_inputs)), steps * config.batch))
+        running = []
+        bar = tqdm(range(steps), desc=f"epoch {epoch}/{config.epochs}", unit="batch", disable=not config.progress,
+                   leave=False)
+        for step in bar:
+            x, boxes = _batch(train_inputs, order[step * config.batch:(step + 1) * config.batch], rng)
+            loss = _loss(net, x, boxes)
+            optimiser.zero_grad()
+            loss.backward()
+            optimiser.step()
+            schedule.step()
+            running.append(loss.item())
+            bar.set_postfix(loss=f"{np.mean(running[-20:]):.3f}")
+        val = validate(net, val_inputs, val_scales)
+        row = {"epoch": epoch, "train_loss": float(np.mean(running)), "val_loss": val["loss"], "val_map50": val["map50"],
+               "val_map50_95": val["map50_95"], "val_recall": val["recall"],
+               "val_center_error_px": val["center_error_px"], "seconds": time.perf_counter() - t0}
+        history.append(row)
+        with open(out / HISTORY, "a") as fh:
+            fh.write(json.dumps(row) + "\n")
+        echo(f"epoch {epoch:3d}  loss {row['train_loss']:.4f}  val loss {val['loss']:.4f}  mAP50 {val['map50']:.4f}  "
+             f"mAP50-95 {val['map50_95']:.4f}  recall {val['recall']:.4f}  centre {val['center_error_px']:.2f} px  "
+             f"{row['seconds']:.0f} s")
+        if val["loss"] < best:
+            best, best_epoch = val["loss"], epoch
+            torch.save({"state_dict": net.state_dict(), "width": config.width, "epoch": epoch, "val": val}, out / CHECKPOINT)
+        elif epoch - best_epoch >= config.patience:
+            echo(f"early stop: no better validation loss since epoch {best_epoch}")
+            break
+    export(out / CHECKPOINT, out / ONNX_FILE)
+    return {"best_epoch": best_epoch, "best_val_loss": best, "history": history}
+
+
+def load_checkpoint(path: Path) -> HubNet:
+    state = torch.load(path, map_location="cpu", weights_only=True)
+    net = HubNet(state["width"])
+    net.load_state_dict(state["state_dict"])
+    return net.eval()
+
+
+def export(checkpoint: Path, onnx_path: Path) -> Path:
+    """The checkpoint as ONNX: one grey 240 x 320 frame in, score map and boxes out."""
+    net = ExportedHubNet(load_checkpoint(checkpoint)).eval()
+    dummy = torch.zeros(1, 1, INPUT_HEIGHT, INPUT_WIDTH)
+    onnx_path.parent.mkdir(parents=True, exist_ok=True)
+    torch.onnx.export(net, (dummy,), str(onnx_path), input_names=["image"], output_names=["scores", "boxes"],
+                      opset_version=17, dynamo=False)
+    return onnx_path
+
+

@@ -1,0 +1,251 @@
+"""The learned hub detector: decoding and NMS, the box -> reference-plane conversion, the
+fallback to the classical localiser, the metrics on a hand-checked case, the data readers, and
+a few training steps (the loss falls, the export runs in onnxruntime). The shipped model is
+checked on twin frames it never saw (seed 424242)."""
+
+import json
+
+import cv2
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from detector.data import DataError, augment, load_source, parse_yolo_label
+from detector.metrics import average_precision, detection_report
+from sim.catalog import MODELS, default_station
+from wheelarch.cli import app
+from wheelarch.files import load_station, read_image
+from workers.localisers import DEFAULT_DETECTOR_MODEL, load_hub_detector, make_localiser
+from workers.vision.detector import (
+    DetectorHubLocaliser,
+    box_iou,
+    box_to_plane,
+    circle_box,
+    decode,
+    letterbox,
+    nms,
+)
+from workers.vision.hub import ClassicalHubLocaliser
+from workers.vision.pipeline import prepare_camera, to_grey
+
+runner = CliRunner()
+
+
+# --- decoding --------------------------------------------------------------------------------
+def test_decode_finds_each_peak_and_averages_the_boxes_around_it():
+    h, w = 30, 40
+    heat = np.zeros((h, w), np.float32)
+    boxes = np.zeros((4, h, w), np.float32)
+    boxes[:] = np.array([0, 0, 1, 1], np.float32)[:, None, None]  # far from both objects
+    heat[10, 10], heat[10, 11], heat[11, 10] = 0.9, 0.6, 0.3
+    boxes[:, 10, 10] = [40, 40, 120, 120]
+    boxes[:, 10, 11] = [42, 40, 122, 120]  # agrees with the peak: averaged in, weight 0.6
+    boxes[:, 11, 10] = [200, 200, 210, 210]  # disagrees: left out
+    heat[25, 30] = 0.7
+    boxes[:, 25, 30] = [220, 180, 260, 220]
+    found, scores = decode(heat, boxes, min_peak=0.5)
+    assert scores.tolist() == pytest.approx([0.9, 0.7])
+    assert found[0] == pytest.approx([40 + 2 * 0.6 / 1.5, 40, 120 + 2 * 0.6 / 1.5, 120])
+    assert found[1] == pytest.approx([220, 180, 260, 220])
+    assert decode(heat, boxes, min_peak=0.95)[0].shape == (0, 4)
+
+
+def test_nms_keeps_the_best_of_overlapping_boxes():
+    boxes = np.array([[0, 0, 10, 10], [1, 0, 11, 10], [20, 20, 30, 30]], float)
+    assert nms(boxes, np.array([0.8, 0.9, 0.5])).tolist() == [1, 2]
+    assert box_iou(boxes[0], boxes[1])[0, 0] == pytest.approx(90 / 110)
+
+
+def test_letterbox_maps_pixels_back_to_full_resolution():
+    grey = np.zeros((2048, 2592), np.uint8)
+    grey[1000:1200, 500:900] = 255
+    small, lb = letterbox(grey)
+    assert small.shape == (240, 320) and small[:, 304:].max() == 0  # 2592 x 2048 -> 304 x 240, padded right
+    ys, xs = np.nonzero(small)
+    weight = small[ys, xs].astype(float)
+    centre = lb.to_full(np.array([(xs * weight).sum(), (ys * weight).sum()]) / weight.sum())
+    assert centre == pytest.approx([699.5, 1099.5], abs=0.5)
+
+
+# --- box -> reference plane ----------------------------------------------------------------------
+@pytest.mark.parametrize("position", ["FL", "RR"])
+@pytest.mark.parametrize("plane_y", [0.0, 12.0])
+def test_box_to_plane_finds_the_hub_centre_seen_through_the_camera(position, plane_y):
+    """The box's centre is not the hub's image; the circle solved for on Y = 0 projects onto it,
+    also for a wheel plane a few mm off Y = 0 (the same ray)."""
+    camera = default_station().cameras[position]
+    hub = np.array([23.0, plane_y, 331.0])
+    box = circle_box(camera, hub[0], hub[2], 215.9, plane_y)
+    centre_px = camera.project(hub)
+    assert np.hypot(*((box[:2] + box[2:]) / 2 - centre_px)) > 2.0  # the naive answer is wrong
+    x, z, r, misfit = box_to_plane(camera, box)
+    assert misfit < 0.05
+    assert np.linalg.norm(camera.project(np.array([x, 0.0, z])) - centre_px) < 0.05
+    if plane_y == 0.0:
+        assert (x, z, r) == pytest.approx((23.0, 331.0, 215.9), abs=0.05)
+
+
+# --- the localiser and its fallback ---------------------------------------------------------------
+class FixedBoxes:
+    """Stands in for HubDetector.detect, to put given boxes before the plausibility rules."""
+
+    def __init__(self, boxes, scores):
+        self.boxes, self.scores = np.array(boxes, float).reshape(-1, 4), np.array(scores, float)
+
+    def detect(self, grey, min_peak=0.05):
+        keep = self.scores >= min_peak
+        return self.boxes[keep], self.scores[keep]
+
+
+@pytest.fixture(scope="module")
+def twin_frame(field_set):
+    truth, lines = field_set
+    line = next(line for line in lines if line["camera"] == "FL")
+    station = load_station(truth.parent / "station.json")
+    grey = to_grey(read_image(truth.parent / line["image"]))
+    return grey, station.cameras["FL"], line
+
+
+def _true_box(line, camera):
+    hub = camera.intersect_plane_y(np.array(line["hub_center_px"], float), 0.0)
+    rim = MODELS[line["model"]].rim_diameter_mm / 2
+    return circle_box(camera, hub[0], hub[2], rim), rim
+
+
+def test_a_plausible_confident_box_answers_as_the_detector(twin_frame):
+    grey, camera, line = twin_frame
+    box, rim = _true_box(line, camera)
+    localiser = DetectorHubLocaliser(FixedBoxes([box], [0.9]), ClassicalHubLocaliser())
+    est = localiser.locate(grey, camera, prepare_camera(camera).view, rim)
+    assert est.localiser == "detector" and est.score == pytest.approx(0.9)
+    assert np.linalg.norm(camera.project(np.array([est.centre_x_mm, 0, est.centre_z_mm])) - line["hub_center_px"]) < 3
+
+
+@pytest.mark.parametrize("case", ["low_score", "wrong_size", "out_of_range", "nothing"])
+def test_an_unsure_detector_hands_over_to_the_classical_localiser(twin_frame, case):
+    grey, camera, line = twin_frame
+    box, rim = _true_box(line, camera)
+    centre = (box[:2] + box[2:]) / 2
+    boxes = {
+        "low_score": ([box], [0.3]),
+        "wrong_size": ([np.r_[centre - (box[2:] - box[:2]) * 0.35, centre + (box[2:] - box[:2]) * 0.35]], [0.95]),
+        "out_of_range": ([box + np.array([0, -700, 0, -700])], [0.95]),
+        "nothing": ([], []),
+    }[case]
+    localiser = DetectorHubLocaliser(FixedBoxes(*boxes), ClassicalHubLocaliser())
+    est = localiser.locate(grey, camera, prepare_camera(camera).view, rim)
+    assert est.localiser == "classical"
+
+
+# --- the shipped model ------------------------------------------------------------------------
+def test_the_shipped_model_finds_the_hub_on_unseen_twin_frames(field_set):
+    truth, lines = field_set
+    detector = load_hub_detector(DEFAULT_DETECTOR_MODEL)
+    station = load_station(truth.parent / "station.json")
+    for line in lines:
+        boxes, scores = detector.detect(to_grey(read_image(truth.parent / line["image"])))
+        camera = station.cameras[line["camera"]]
+        x, z, _, _ = box_to_plane(camera, boxes[0])
+        assert scores[0] >= 0.5
+        assert np.linalg.norm(camera.project(np.array([x, 0, z])) - line["hub_center_px"]) < 6.0
+
+
+def test_measure_json_says_which_localiser_answered(field_set):
+    truth, lines = field_set
+    folder = truth.parent
+    line = lines[0]
+    args = ["measure", str(folder / line["image"]), "--station", str(folder / "station.json"), "--camera",
+            line["camera"], "--vehicle-model", str(folder / "models.json"), "--model-code", line["model"], "--json"]
+    for name in ("detector", "classical"):
+        res = runner.invoke(app, [*args, "--localiser", name])
+        assert res.exit_code == 0, res.output
+        assert json.loads(res.stdout)["localiser"] == name
+    bad = runner.invoke(app, [*args, "--detector-model", str(folder / "station.json")])
+    assert bad.exit_code == 2 and "not a usable ONNX detector model" in bad.output
+
+
+def test_make_localiser_rejects_unknown_names():
+    assert make_localiser("classical").name == "classical"
+    with pytest.raises(ValueError, match="unknown localiser"):
+        make_localiser("yolo")
+
+
+# --- metrics ------------------------------------------------------------------------------------
+def test_map_and_recall_on_a_hand_checked_case():
+    a, b = np.array([[0, 0, 100, 100]], float), np.array([[0, 0, 100, 100]], float)
+    preds = [
+        (np.array([[0, 0, 100, 100]], float), np.array([0.9])),  # exact
+        # IoU 0.6 (a TP at 0.5, not at 0.75), and a false positive ranked first
+        (np.array([[0, 0, 100, 60], [300, 300, 400, 400]], float), np.array([0.8, 0.95])),
+    ]
+    # ranked FP, TP, TP: precision 0, 1/2, 2/3 at recall 0, 1/2, 1 -> envelope 2/3 everywhere
+    assert average_precision(preds, [a, b], 0.5) == pytest.approx(2 / 3)
+    # at IoU 0.75 only the exact box counts: precision 1/2 up to recall 1/2 (51 of 101 levels)
+    assert average_precision(preds, [a, b], 0.75) == pytest.approx(0.5 * 51 / 101)
+    report = detection_report(preds, [a, b], min_score=0.85)
+    assert report["recall"] == 0.5 and report["misses"] == 1 and report["false_positives"] == 1
+    assert report["center_error_px"] == 0.0
+    assert detection_report(preds, [a, b], 0.5)["center_error_px"] == pytest.approx(10.0)  # (50,30) vs (50,50) / 2
+
+
+# --- data ---------------------------------------------------------------------------------------
+def test_yolo_labels_and_data_yaml_layout(tmp_path):
+    assert parse_yolo_label("0 0.5 0.5 0.25 0.5\n", 400, 200, "x.txt") == pytest.approx(
+        np.array([[149.5, 49.5, 249.5, 149.5]]))
+    with pytest.raises(DataError, match="line 1"):
+        parse_yolo_label("0 0.5 0.5 1.5\n", 400, 200, "x.txt")
+    for split in ("train", "val"):
+        (tmp_path / "images" / split).mkdir(parents=True)
+        (tmp_path / "labels" / split).mkdir(parents=True)
+        cv2.imwrite(str(tmp_path / "images" / split / "a.jpg"), np.zeros((200, 400), np.uint8))
+        (tmp_path / "labels" / split / "a.txt").write_text("0 0.5 0.5 0.25 0.5\n")
+    cv2.imwrite(str(tmp_path / "images" / "train" / "background.png"), np.zeros((200, 400), np.uint8))
+    (tmp_path / "data.yaml").write_text("path: .\ntrain: images/train\nval: images/val\nnames: [rim]\n")
+    train = load_source(tmp_path / "data.yaml", "train")
+    assert [i.image.name for i in train] == ["a.jpg", "background.png"]
+    assert len(train[0].boxes) == 1 and len(train[1].boxes) == 0 and train[0].size == (400, 200)
+    with pytest.raises(DataError, match="no 'test' entry"):
+        load_source(tmp_path / "data.yaml", "test")
+
+
+def test_augmented_boxes_stay_on_the_rim():
+    """A bright disc: after the random flip/rotation/scale, its box is where the disc went."""
+    image = np.zeros((240, 320), np.uint8)
+    cv2.circle(image, (150, 110), 50, 200, -1)
+    box = np.array([[100, 60, 200, 160]], float)
+    rng = np.random.default_rng(3)
+    for _ in range(10):
+        out, boxes = augment(image, box, rng)
+        mask = (cv2.GaussianBlur(out, (0, 0), 2) > 100).astype(np.uint8)
+        _, _, stats, _ = cv2.connectedComponentsWithStats(mask)
+        x, y, w, h, _ = stats[1 + np.argmax(stats[1:, 4])]  # the disc, not a dust speck
+        found = np.array([[x, y, x + w - 1, y + h - 1]], float)
+        assert box_iou(boxes, found)[0, 0] > 0.9
+
+
+# --- training ---------------------------------------------------------------------------------
+def test_a_few_training_steps_lower_the_loss_and_export_runs(field_set, tmp_path):
+    from detector.train import ONNX_FILE, TrainConfig, train
+
+    truth, _ = field_set
+    items = load_source(truth.parent)
+    result = train(items[:8], items[8:10], tmp_path, TrainConfig(epochs=4, batch=4, steps_per_epoch=6, lr=3e-3,
+                                                                 patience=10, progress=False),
+                   echo=lambda *_: None)
+    losses = [row["train_loss"] for row in result["history"]]
+    assert losses[-1] < 0.7 * losses[0]
+    detector = load_hub_detector(tmp_path / ONNX_FILE)
+    boxes, scores = detector.detect(np.zeros((1536, 2048), np.uint8), min_peak=0.0)
+    assert boxes.shape[1] == 4 and len(boxes) == len(scores)
+
+
+def test_detector_eval_cli_writes_the_metrics(field_set, tmp_path):
+    truth, _ = field_set
+    out = tmp_path / "eval.json"
+    res = runner.invoke(app, ["detector", "eval", "--data", str(truth.parent), "--json", str(out), "--no-progress"])
+    assert res.exit_code == 0, res.output
+    report = json.loads(out.read_text())
+    assert {"map50", "map50_95", "recall", "center_error_px", "ms_per_frame", "n_images"} <= set(report)
+    assert report["n_images"] == 12 and report["hub_center_n"] == 12
+    missing = runner.invoke(app, ["detector", "eval", "--data", str(tmp_path / "nope")])
+    assert missing.exit_code == 2 and "not found" in missing.output

@@ -1,0 +1,213 @@
+"""The learned hub detector at inference: an ONNX model run by onnxruntime, no torch.
+
+The network (trained by `wheelarch detector train`, detector/) sees the frame letterboxed to a
+small grey input and answers, per cell of a stride-8 grid, a rim-centre score and a box. Here
+those maps become boxes in full-resolution pixels (peaks, a score-weighted box around each
+peak, NMS), and the best plausible box becomes a circle on the reference plane Y = 0: the
+HubEstimate the rim stage refines. When the detector is unsure (low score, a box that is no
+rim of the recipe's size where a hub can be), the fallback localiser answers instead, and the
+estimate says which one did.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from workers.vision.geometry import Camera
+from workers.vision.hub import HUB_X_RANGE_MM, HUB_Z_RANGE_MM, PLANE_OFFSET_RANGE_MM, HubEstimate, HubLocaliser, RectifiedView
+
+INPUT_WIDTH, INPUT_HEIGHT = 320, 240  # the network's grey input (a 2048 x 1536 frame scaled by 1/6.4)
+STRIDE = 8
+MIN_SCORE = 0.5  # below this the detector is "unsure" and the fallback answers
+PEAK_SCORE = 0.05  # lowest peak reported (evaluation ranks these for mAP)
+NMS_IOU = 0.5
+# plausibility of a box as the recipe's rim: fitted radius on Y = 0 within the plane-offset
+# range of the recipe's radius, +-6 %; the box a circle's to a few % of its size
+RADIUS_TOLERANCE = 0.06
+MAX_BOX_MISFIT = 0.04
+
+
+@dataclass(frozen=True)
+class Letterbox:
+    """How a frame was scaled into the network input: input = scale * (full + 0.5) - 0.5 per axis
+    (the two differ by the rounding of the scaled size)."""
+
+    scale_x: float
+    scale_y: float
+
+    def _scales(self, n: int) -> np.ndarray:
+        return np.resize([self.scale_x, self.scale_y], n)
+
+    def to_full(self, points: np.ndarray) -> np.ndarray:
+        """x, y, (x, y ...) along the last axis, input px -> full-resolution px."""
+        points = np.asarray(points, np.float64)
+        return (points + 0.5) / self._scales(points.shape[-1]) - 0.5
+
+    def to_input(self, points: np.ndarray) -> np.ndarray:
+        points = np.asarray(points, np.float64)
+        return (points + 0.5) * self._scales(points.shape[-1]) - 0.5
+
+
+def letterbox(grey: np.ndarray, width: int = INPUT_WIDTH, height: int = INPUT_HEIGHT) -> tuple[np.ndarray, Letterbox]:
+    """Grey frame -> (height, width) uint8 input, scaled to fit, padded with black right/below."""
+    h, w = grey.shape[:2]
+    scale = min(width / w, height / h)
+    size = (max(1, round(w * scale)), max(1, round(h * scale)))
+    small = grey
+    # halvings first: OpenCV's area resize by exactly 2 is ~20x faster than one by 6.4, and
+    # the composite keeps the pixel-area mapping input = scale * (full + 0.5) - 0.5
+    while small.shape[1] >= 2 * size[0] and small.shape[0] >= 2 * size[1] and small.shape[1] % 2 == 0 \
+            and small.shape[0] % 2 == 0:
+        small = cv2.resize(small, (small.shape[1] // 2, small.shape[0] // 2), interpolation=cv2.INTER_AREA)
+    small = cv2.resize(small, size, interpolation=cv2.INTER_AREA)
+    out = np.zeros((height, width), np.uint8)
+    out[: size[1], : size[0]] = small
+    return out, Letterbox(size[0] / w, size[1] / h)
+
+
+def box_iou(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """IoU of boxes a (N, 4) against b (M, 4), corners x0 y0 x1 y1 -> (N, M)."""
+    a = np.asarray(a, np.float64).reshape(-1, 4)
+    b = np.asarray(b, np.float64).reshape(-1, 4)
+    x0 = np.maximum(a[:, None, 0], b[None, :, 0])
+    y0 = np.maximum(a[:, None, 1], b[None, :, 1])
+    x1 = np.minimum(a[:, None, 2], b[None, :, 2])
+    y1 = np.minimum(a[:, None, 3], b[None, :, 3])
+    inter = np.clip(x1 - x0, 0, None) * np.clip(y1 - y0, 0, None)
+    area_a = (a[:, 2] - a[:, 0]) * (a[:, 3] - a[:, 1])
+    area_b = (b[:, 2] - b[:, 0]) * (b[:, 3] - b[:, 1])
+    return inter / np.maximum(area_a[:, None] + area_b[None, :] - inter, 1e-12)
+
+
+def nms(boxes: np.ndarray, scores: np.ndarray, iou: float = NMS_IOU) -> np.ndarray:
+    """Indices of the boxes kept, best score first; a box overlapping a kept one by > iou goes."""
+    order = np.argsort(-np.asarray(scores), kind="stable")
+    keep: list[int] = []
+    for i in order:
+        if not keep or box_iou(boxes[i], boxes[keep]).max() <= iou:
+            keep.append(int(i))
+    return np.array(keep, dtype=np.intp)
+
+
+def decode(heatmap: np.ndarray, boxes: np.ndarray, min_peak: float = PEAK_SCORE) -> tuple[np.ndarray, np.ndarray]:
+    """Network maps -> (boxes (K, 4) in input pixels, scores (K,)), best first.
+
+    heatmap (H, W): rim-centre score per cell; boxes (4, H, W): each cell's box, x0 y0 x1 y1.
+    Each local maximum of the score is one candidate; its box is the score-weighted mean of the
+    boxes of the cells around it that agree with the peak's own (IoU > 0.6): the cells next to
+    the centre see the same rim, and their mean is finer than one cell's answer.
+    """
+    h, w = heatmap.shape
+    dilated = cv2.dilate(heatmap.astype(np.float32), np.ones((3, 3), np.uint8))
+    peaks = np.argwhere((heatmap >= dilated) & (heatmap >= min_peak))
+    out_boxes, out_scores = [], []
+    for r, c in peaks:
+        r0, r1, c0, c1 = max(r - 2, 0), min(r + 3, h), max(c - 2, 0), min(c + 3, w)
+        cand = boxes[:, r0:r1, c0:c1].reshape(4, -1).T
+        weight = heatmap[r0:r1, c0:c1].reshape(-1).astype(np.float64)
+        agree = box_iou(boxes[:, r, c], cand)[0] > 0.6
+        weight = weight * agree
+        out_boxes.append((cand * weight[:, None]).sum(axis=0) / weight.sum())
+        out_scores.append(float(heatmap[r, c]))
+    if not out_boxes:
+        return np.zeros((0, 4)), np.zeros(0)
+    out_boxes, out_scores = np.array(out_boxes), np.array(out_scores)
+    keep = nms(out_boxes, out_scores)
+    return out_boxes[keep], out_scores[keep]
+
+
+class HubDetector:
+    """An onnxruntime session of the hub detector: frame -> boxes in full-resolution pixels."""
+
+    def __init__(self, session) -> None:
+        self.session = session
+        self.input_name = session.get_inputs()[0].name
+
+    @classmethod
+    def from_bytes(cls, model: bytes, threads: int = 1) -> "HubDetector":
+        import onnxruntime as ort
+
+        options = ort.SessionOptions()
+        # one worker core per frame: the station's throughput comes from parallel workers
+        options.intra_op_num_threads = threads
+        options.inter_op_num_threads = 1
+        options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
+        return cls(ort.InferenceSession(model, options, providers=["CPUExecutionProvider"]))
+
+    def detect(self, grey: np.ndarray, min_peak: float = PEAK_SCORE) -> tuple[np.ndarray, np.ndarray]:
+        small, lb = letterbox(grey)
+        heatmap, boxes = self.session.run(None, {self.input_name: small[None, None].astype(np.float32) / 255.0})
+        found, scores = decode(heatmap[0, 0], boxes[0], min_peak)
+        return lb.to_full(found), scores
+
+
+def circle_box(camera: Camera, x_mm: float, z_mm: float, radius_mm: float, plane_y: float = 0.0) -> np.ndarray:
+    """Pixel box x0 y0 x1 y1 of the circle (x, plane_y, z), radius r, parallel to the wheel plane."""
+    angle = np.linspace(0.0, 2.0 * np.pi, 720, endpoint=False)
+    u, v = camera.project_xz(x_mm + radius_mm * np.cos(angle), z_mm + radius_mm * np.sin(angle), plane_y)
+    return np.array([u.min(), v.min(), u.max(), v.max()])
+
+
+def box_to_plane(camera: Camera, box: np.ndarray, iterations: int = 8) -> tuple[float, float, float, float]:
+    """A rim disc's pixel box -> the circle on Y = 0 whose image has that box: (x, z, r) mm and
+    the largest misfit of a box edge in px.
+
+    The box centre is not the image of the hub centre (perspective, a pitched camera, the lens),
+    so the circle is solved for: Gauss-Newton on (x, z, r), four box edges, starting from the
+    ray through the box centre.
+    """
+    box = np.asarray(box, np.float64)
+    centre = camera.intersect_plane_y(np.array([(box[0] + box[2]) / 2, (box[1] + box[3]) / 2]), 0.0)
+    probe = camera.project(np.array([[centre[0] - 50.0, 0.0, centre[2]], [centre[0] + 50.0, 0.0, centre[2]]]))
+    px_per_mm = np.linalg.norm(probe[1] - probe[0]) / 100.0
+    params = np.array([centre[0], centre[2], (box[2] - box[0] + box[3] - box[1]) / 4.0 / px_per_mm])
+    step = np.array([0.5, 0.5, 0.5])
+    for _ in range(iterations):
+        residual = circle_box(camera, *params) - box
+        jac = np.stack([(circle_box(camera, *(params + np.eye(3)[k] * step[k])) - box - residual) / step[k]
+                        for k in range(3)], axis=1)
+        delta = np.linalg.lstsq(jac, -residual, rcond=None)[0]
+        params = params + delta
+        if np.abs(delta).max() < 1e-3:
+            break
+    misfit = float(np.abs(circle_box(camera, *params) - box).max())
+    return float(params[0]), float(params[1]), float(params[2]), misfit
+
+
+class DetectorHubLocaliser:
+    """The learned detector as the pipeline's HubLocaliser, with a fallback when it is unsure."""
+
+    name = "detector"
+
+    def __init__(self, detector: HubDetector, fallback: HubLocaliser, min_score: float = MIN_SCORE) -> None:
+        self.detector = detector
+        self.fallback = fallback
+        self.min_score = min_score
+
+    def locate(self, grey: np.ndarray, camera: Camera, view: RectifiedView, rim_radius_mm: float) -> HubEstimate:
+        boxes, scores = self.detector.detect(grey, min_peak=self.min_score)
+        for box, score in zip(boxes, scores):
+            circle = plausible_rim(camera, box, rim_radius_mm)
+            if circle is not None:
+                # the recipe's radius, as the classical localiser gives: the rim stage searches
+                # around it over the whole wheel-plane range
+                return HubEstimate(centre_x_mm=circle[0], centre_z_mm=circle[1], radius_mm=rim_radius_mm,
+                                   score=float(score), localiser=self.name)
+        return self.fallback.locate(grey, camera, view, rim_radius_mm)
+
+
+def plausible_rim(camera: Camera, box: np.ndarray, rim_radius_mm: float) -> tuple[float, float, float] | None:
+    """(x, z, r) on Y = 0 when the box is the recipe's rim where a hub can be, else None."""
+    x, z, r, misfit = box_to_plane(camera, box)
+    d_cam = abs(camera.centre_world[1])
+    radii = [rim_radius_mm * d_cam / (d_cam - off) for off in PLANE_OFFSET_RANGE_MM]
+    if not min(radii) * (1 - RADIUS_TOLERANCE) <= r <= max(radii) * (1 + RADIUS_TOLERANCE):
+        return None
+    if misfit > MAX_BOX_MISFIT * (box[2] - box[0]):
+        return None
+    if not (HUB_X_RANGE_MM[0] <= x <= HUB_X_RANGE_MM[1] and HUB_Z_RANGE_MM[0] <= z <= HUB_Z_RANGE_MM[1]):
+        return None
+    return x, z, r
