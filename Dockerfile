@@ -9,6 +9,7 @@ COPY backend backend
 COPY migrations migrations
 COPY sim sim
 COPY bench bench
+COPY detector detector
 RUN pip install --no-cache-dir -e .
 ENV WHEELARCH_DATA_DIR=/data OMP_NUM_THREADS=1
 EXPOSE 8000

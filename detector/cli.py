@@ -25,6 +25,13 @@ def _load(sources: list[Path], split: str):
     return items
 
 
+def _need_torch() -> None:
+    try:
+        import torch  # noqa: F401
+    except ImportError:
+        fail("training and export need PyTorch: pip install -e '.[train]' (workers measure without it)")
+
+
 def _has_split(source: Path, split: str) -> bool:
     if source.suffix not in (".yaml", ".yml"):
         return False
@@ -57,6 +64,7 @@ def train(
     """Train from scratch on CPU with the paper's augmentations (+ blur, noise, dust); export to ONNX."""
     import numpy as np
 
+    _need_torch()
     from detector.train import ONNX_FILE, TrainConfig
     from detector.train import train as run_train
 
@@ -88,6 +96,7 @@ def export(
     out: Annotated[Path | None, typer.Option("--out", help="ONNX file (default: MODEL_DIR/hub_detector.onnx)")] = None,
 ) -> None:
     """Export the trained checkpoint to ONNX (what workers run with onnxruntime)."""
+    _need_torch()
     from detector.train import CHECKPOINT, ONNX_FILE
     from detector.train import export as run_export
 
@@ -112,6 +121,7 @@ def evaluate_cmd(
     import cv2
 
     from detector.evaluate import evaluate, format_report
+    from detector.metrics import json_safe
     from wheelarch.files import InputFileError
     from workers.localisers import DEFAULT_DETECTOR_MODEL, load_hub_detector
     from workers.vision.detector import MIN_SCORE
@@ -131,5 +141,5 @@ def evaluate_cmd(
     typer.echo(format_report(report))
     if json_out is not None:
         json_out.parent.mkdir(parents=True, exist_ok=True)
-        json_out.write_text(json.dumps(report, indent=2) + "\n")
+        json_out.write_text(json.dumps(json_safe(report), indent=2) + "\n")
         typer.echo(f"wrote {json_out}")

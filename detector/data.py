@@ -133,11 +133,15 @@ def augment(image: np.ndarray, boxes: np.ndarray, rng: np.random.Generator) -> t
     and scaled box is the box of the rotated ellipse, exactly.
     """
     h, w = image.shape
-    angle = rng.uniform(-10.0, 10.0)
-    scale = rng.uniform(0.7, 1.15) if rng.random() < 0.5 else 1.0
-    centre = (rng.uniform(0.3, 0.7) * w, rng.uniform(0.3, 0.7) * h)
-    m = cv2.getRotationMatrix2D(centre, angle, scale)
-    m[:, 2] += rng.uniform(-25, 25, size=2)
+    angle = np.deg2rad(rng.uniform(-10.0, 10.0))
+    # other stations and real photographs show the rim smaller and, seen obliquely, narrower
+    scale = float(np.exp(rng.uniform(np.log(0.35), np.log(1.15)))) if rng.random() < 0.5 else 1.0
+    squeeze = rng.uniform(0.6, 1.0) if rng.random() < 0.25 else 1.0
+    rot = np.array([[np.cos(angle), np.sin(angle)], [-np.sin(angle), np.cos(angle)]])
+    lin = scale * rot @ np.diag([squeeze, 1.0])
+    centre = np.array([rng.uniform(0.3, 0.7) * w, rng.uniform(0.3, 0.7) * h])
+    shift = rng.uniform(-25, 25, size=2)
+    m = np.hstack([lin, (centre + shift - lin @ centre)[:, None]])
     if rng.random() < 0.5:  # horizontal flip folded into the affine map
         m = np.array([[-1.0, 0.0, w - 1.0], [0.0, 1.0, 0.0]]) @ np.vstack([m, [0, 0, 1]])
     out = cv2.warpAffine(image, m, (w, h), flags=cv2.INTER_LINEAR, borderValue=0)
@@ -146,7 +150,6 @@ def augment(image: np.ndarray, boxes: np.ndarray, rng: np.random.Generator) -> t
     for x0, y0, x1, y1 in boxes:
         c = m @ np.array([(x0 + x1) / 2, (y0 + y1) / 2, 1.0])
         a, b = (x1 - x0) / 2, (y1 - y0) / 2
-        lin = m[:, :2]
         # half extents of the ellipse x = c + lin @ (a cos t, b sin t)
         hw = np.hypot(lin[0, 0] * a, lin[0, 1] * b)
         hh = np.hypot(lin[1, 0] * a, lin[1, 1] * b)

@@ -38,13 +38,15 @@ def evaluate(detector: HubDetector, items: list[LabelledImage], min_score: float
     from tqdm import tqdm
 
     twin = _twin_truth(items)
-    preds, truths, times, hub_errors = [], [], [], []
+    preds, truths, times, cpu_times, hub_errors = [], [], [], [], []
     detector.detect(read_grey(items[0].image))  # untimed warm-up
     for item in tqdm(items, desc="evaluating", unit="image", disable=not progress):
         grey = read_grey(item.image)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         boxes, scores = detector.detect(grey)
         times.append((time.perf_counter() - t0) * 1e3)
+        # CPU time too: on a shared machine the wall clock also counts other processes' turns
+        cpu_times.append((time.process_time() - c0) * 1e3)
         preds.append((boxes, scores))
         truths.append(item.boxes)
         known = twin.get(item.image.resolve())
@@ -56,6 +58,7 @@ def evaluate(detector: HubDetector, items: list[LabelledImage], min_score: float
     report.update(
         ms_per_frame=float(np.mean(times)),
         ms_per_frame_p95=float(np.percentile(times, 95)),
+        cpu_ms_per_frame=float(np.mean(cpu_times)),
         n_images=len(items),
         input_size=[INPUT_WIDTH, INPUT_HEIGHT],
         min_score=min_score,
@@ -73,10 +76,11 @@ def format_report(report: dict) -> str:
         f"recall {report['recall']:.4f} (score >= {report['min_score']}; misses {report['misses']}, "
         f"false positives {report['false_positives']})",
         f"box-centre error {report['center_error_px']:.2f} px mean, {report['center_error_max_px']:.2f} px max "
-        f"(full resolution)",
+        f"(full resolution); mean IoU {report['mean_iou']:.3f}",
     ]
     if "hub_center_error_px" in report:
         lines.append(f"hub-centre error via the reference plane {report['hub_center_error_px']:.2f} px mean, "
                      f"{report['hub_center_error_max_px']:.2f} px max ({report['hub_center_n']} twin frames)")
-    lines.append(f"{report['ms_per_frame']:.2f} ms per frame on one core (p95 {report['ms_per_frame_p95']:.2f})")
+    lines.append(f"{report['ms_per_frame']:.2f} ms per frame on one core (p95 {report['ms_per_frame_p95']:.2f}; "
+                 f"CPU {report['cpu_ms_per_frame']:.2f} ms)")
     return "\n".join(lines)

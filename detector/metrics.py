@@ -10,6 +10,11 @@ from workers.vision.detector import box_iou
 COCO_IOUS = np.linspace(0.5, 0.95, 10)
 
 
+def json_safe(values: dict) -> dict:
+    """NaN (nothing to measure, e.g. no box found) as null: strict JSON has no NaN."""
+    return {k: None if isinstance(v, float) and not np.isfinite(v) else v for k, v in values.items()}
+
+
 def match(pred: np.ndarray, scores: np.ndarray, truth: np.ndarray, iou: float) -> tuple[np.ndarray, np.ndarray]:
     """Greedy matching of one image's predictions, best score first: (true positive per
     prediction, index of the truth it matched or -1)."""
@@ -57,9 +62,9 @@ def average_precision(preds: list[tuple[np.ndarray, np.ndarray]], truths: list[n
 
 def detection_report(preds: list[tuple[np.ndarray, np.ndarray]], truths: list[np.ndarray], min_score: float) -> dict:
     """mAP@0.5, mAP@0.5:0.95, recall and misses at min_score (IoU 0.5), and the mean/max
-    distance between matched box centres (in the boxes' pixels)."""
+    distance between matched box centres (in the boxes' pixels) and their mean IoU."""
     n_truth = sum(len(t) for t in truths)
-    found, errors, false_pos = 0, [], 0
+    found, errors, ious, false_pos = 0, [], [], 0
     for (boxes, scores), truth in zip(preds, truths):
         keep = scores >= min_score
         tp, matched = match(boxes[keep], scores[keep], truth, 0.5)
@@ -68,6 +73,7 @@ def detection_report(preds: list[tuple[np.ndarray, np.ndarray]], truths: list[np
         for b, j in zip(boxes[keep][tp], matched[tp]):
             t = truth[j]
             errors.append(np.hypot((b[0] + b[2] - t[0] - t[2]) / 2, (b[1] + b[3] - t[1] - t[3]) / 2))
+            ious.append(float(box_iou(b, t)[0, 0]))
     aps = [average_precision(preds, truths, t) for t in COCO_IOUS]
     return {
         "map50": aps[0],
@@ -77,5 +83,6 @@ def detection_report(preds: list[tuple[np.ndarray, np.ndarray]], truths: list[np
         "false_positives": false_pos,
         "center_error_px": float(np.mean(errors)) if errors else float("nan"),
         "center_error_max_px": float(np.max(errors)) if errors else float("nan"),
+        "mean_iou": float(np.mean(ious)) if ious else float("nan"),  # of the boxes found
         "n_boxes": n_truth,
     }

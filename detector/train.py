@@ -12,7 +12,7 @@ import numpy as np
 import torch
 
 from detector.data import LabelledImage, augment, to_input
-from detector.metrics import detection_report
+from detector.metrics import detection_report, json_safe
 from detector.model import ExportedHubNet, HubNet, box_loss, focal_loss, targets
 from workers.vision.detector import INPUT_HEIGHT, INPUT_WIDTH, MIN_SCORE, Letterbox, decode
 
@@ -129,7 +129,7 @@ def train(train_items: list[LabelledImage], val_items: list[LabelledImage], out:
                "val_center_error_px": val["center_error_px"], "seconds": time.perf_counter() - t0}
         history.append(row)
         with open(out / HISTORY, "a") as fh:
-            fh.write(json.dumps(row) + "\n")
+            fh.write(json.dumps(json_safe(row)) + "\n")
         echo(f"epoch {epoch:3d}  loss {row['train_loss']:.4f}  val loss {val['loss']:.4f}  mAP50 {val['map50']:.4f}  "
              f"mAP50-95 {val['map50_95']:.4f}  recall {val['recall']:.4f}  centre {val['center_error_px']:.2f} px  "
              f"{row['seconds']:.0f} s")
@@ -156,6 +156,7 @@ def export(checkpoint: Path, onnx_path: Path) -> Path:
     dummy = torch.zeros(1, 1, INPUT_HEIGHT, INPUT_WIDTH)
     onnx_path.parent.mkdir(parents=True, exist_ok=True)
     torch.onnx.export(net, (dummy,), str(onnx_path), input_names=["image"], output_names=["scores", "boxes"],
+                      dynamic_axes={"image": {0: "batch"}, "scores": {0: "batch"}, "boxes": {0: "batch"}},
                       opset_version=17, dynamo=False)
     return onnx_path
 

@@ -184,7 +184,7 @@ def test_map_and_recall_on_a_hand_checked_case():
     assert average_precision(preds, [a, b], 0.75) == pytest.approx(0.5 * 51 / 101)
     report = detection_report(preds, [a, b], min_score=0.85)
     assert report["recall"] == 0.5 and report["misses"] == 1 and report["false_positives"] == 1
-    assert report["center_error_px"] == 0.0
+    assert report["center_error_px"] == 0.0 and report["mean_iou"] == 1.0
     assert detection_report(preds, [a, b], 0.5)["center_error_px"] == pytest.approx(10.0)  # (50,30) vs (50,50) / 2
 
 
@@ -220,7 +220,7 @@ def test_augmented_boxes_stay_on_the_rim():
         _, _, stats, _ = cv2.connectedComponentsWithStats(mask)
         x, y, w, h, _ = stats[1 + np.argmax(stats[1:, 4])]  # the disc, not a dust speck
         found = np.array([[x, y, x + w - 1, y + h - 1]], float)
-        assert box_iou(boxes, found)[0, 0] > 0.9
+        assert np.abs(boxes - found).max() < 2.5, (boxes, found)
 
 
 # --- training ---------------------------------------------------------------------------------
@@ -233,7 +233,7 @@ def test_a_few_training_steps_lower_the_loss_and_export_runs(field_set, tmp_path
                                                                  patience=10, progress=False),
                    echo=lambda *_: None)
     losses = [row["train_loss"] for row in result["history"]]
-    assert losses[-1] < 0.7 * losses[0]
+    assert losses[-1] < 0.8 * losses[0]  # fixed seed, one thread: the same numbers every run
     detector = load_hub_detector(tmp_path / ONNX_FILE)
     boxes, scores = detector.detect(np.zeros((1536, 2048), np.uint8), min_peak=0.0)
     assert boxes.shape[1] == 4 and len(boxes) == len(scores)

@@ -122,8 +122,9 @@ def decode(heatmap: np.ndarray, boxes: np.ndarray, min_peak: float = PEAK_SCORE)
 class HubDetector:
     """An onnxruntime session of the hub detector: frame -> boxes in full-resolution pixels."""
 
-    def __init__(self, session) -> None:
+    def __init__(self, session, mirror: bool = True) -> None:
         self.session = session
+        self.mirror = mirror
         self.input_name = session.get_inputs()[0].name
 
     @classmethod
@@ -138,15 +139,44 @@ class HubDetector:
         return cls(ort.InferenceSession(model, options, providers=["CPUExecutionProvider"]))
 
     def detect(self, grey: np.ndarray, min_peak: float = PEAK_SCORE) -> tuple[np.ndarray, np.ndarray]:
+        """Boxes (K, 4) in full-resolution pixels and their scores, best first.
+
+        The frame and its mirror image go through the network together; each box is averaged
+        with its mirrored twin, which halves the network's left/right bias for one more pass.
+        """
         small, lb = letterbox(grey)
-        heatmap, boxes = self.session.run(None, {self.input_name: small[None, None].astype(np.float32) / 255.0})
+        batch = np.stack([small, small[:, ::-1]] if self.mirror else [small])[:, None].astype(np.float32) / 255.0
+        heatmap, boxes = self.session.run(None, {self.input_name: batch})
         found, scores = decode(heatmap[0, 0], boxes[0], min_peak)
+        if self.mirror:
+            mirrored, mirrored_scores = decode(heatmap[1, 0], boxes[1], min_peak)
+            found, scores = merge_mirrored(found, scores, mirrored, mirrored_scores, small.shape[1])
         return lb.to_full(found), scores
+
+
+def merge_mirrored(boxes: np.ndarray, scores: np.ndarray, mirrored: np.ndarray, mirrored_scores: np.ndarray,
+                   width: int) -> tuple[np.ndarray, np.ndarray]:
+    """Average each box with the box found at the same place in the mirrored input (IoU > 0.7);
+    a box without a mirrored twin keeps its own coordinates and half its score."""
+    if len(boxes) == 0:
+        return boxes, scores
+    back = np.stack([width - 1 - mirrored[:, 2], mirrored[:, 1], width - 1 - mirrored[:, 0], mirrored[:, 3]], axis=1) \
+        if len(mirrored) else np.zeros((0, 4))
+    out_boxes, out_scores = boxes.copy(), scores * 0.5
+    if len(back):
+        iou = box_iou(boxes, back)
+        for i in range(len(boxes)):
+            j = int(np.argmax(iou[i]))
+            if iou[i, j] > 0.7:
+                out_boxes[i] = (boxes[i] + back[j]) / 2
+                out_scores[i] = (scores[i] + mirrored_scores[j]) / 2
+    order = np.argsort(-out_scores, kind="stable")
+    return out_boxes[order], out_scores[order]
 
 
 def circle_box(camera: Camera, x_mm: float, z_mm: float, radius_mm: float, plane_y: float = 0.0) -> np.ndarray:
     """Pixel box x0 y0 x1 y1 of the circle (x, plane_y, z), radius r, parallel to the wheel plane."""
-    angle = np.linspace(0.0, 2.0 * np.pi, 720, endpoint=False)
+    angle = np.linspace(0.0, 2.0 * np.pi, 360, endpoint=False)  # extremes to 0.01 px on a 350 px rim
     u, v = camera.project_xz(x_mm + radius_mm * np.cos(angle), z_mm + radius_mm * np.sin(angle), plane_y)
     return np.array([u.min(), v.min(), u.max(), v.max()])
 
@@ -171,7 +201,7 @@ def box_to_plane(camera: Camera, box: np.ndarray, iterations: int = 8) -> tuple[
                         for k in range(3)], axis=1)
         delta = np.linalg.lstsq(jac, -residual, rcond=None)[0]
         params = params + delta
-        if np.abs(delta).max() < 1e-3:
+        if np.abs(delta).max() < 0.01:  # mm: 1/300 px
             break
     misfit = float(np.abs(circle_box(camera, *params) - box).max())
     return float(params[0]), float(params[1]), float(params[2]), misfit
