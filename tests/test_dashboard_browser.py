@@ -1,10 +1,11 @@
 """The dashboard in a real headless Chromium (Debian's /usr/bin/chromium, driven by Playwright; no
 browser download): log in, the live view updating when a worker stores a twin car, an SPC chart
-with a planted rule violation highlighted and named, the overview, and viewers without edit
-controls. Shown numbers are checked against the API's answers. Screenshots go to out/screenshots/."""
+with a planted rule violation highlighted and named, the overview, viewers without edit controls,
+and an engineer's recipe and calibration edits each making a new version. Shown numbers are checked against the API's answers. Screenshots go to out/screenshots/."""
 
 from __future__ import annotations
 
+import json
 from datetime import datetime
 
 import cv2
@@ -182,9 +183,21 @@ def test_viewer_sees_no_edit_controls_and_an_engineer_edit_makes_a_version(chrom
     current = api(api_server, tokens, "/vehicle-models/DASHR")
     assert current["version"] == 2 and current["tolerance_mm"] == 1.5 and current["created_by"] == "user:engineer-1"
     page.screenshot(path=str(SHOTS / "recipes-engineer.png"), full_page=True)
-    page.goto(f"{api_server}/ui/#/stations")
-    page.wait_for_selector("form[data-camera=FL] button[type=submit]")
+    # a calibration edit on a station of this test's own (TWIN-1's cameras measure the other tests' cars)
+    station = httpx.get(f"{api_server}/api/v1/stations/TWIN-1/export", headers=engineer).json()
+    station["station_id"] = "DASH-STATION"
+    assert httpx.post(f"{api_server}/api/v1/stations/import", json=station, headers=engineer).status_code in (200, 201)
+    page.goto(f"{api_server}/ui/#/stations?station=DASH-STATION")
+    page.wait_for_selector("form[data-camera=RR] button[type=submit]")
     page.screenshot(path=str(SHOTS / "stations.png"), full_page=True)
+    doc = json.loads(page.input_value("form[data-camera=RR] textarea[name=camera]"))
+    doc["correction"] = {"k1": 1.0004, "b": -0.125}
+    page.fill("form[data-camera=RR] textarea[name=camera]", json.dumps(doc))
+    page.click("form[data-camera=RR] button[type=submit]")
+    page.wait_for_selector("form[data-camera=RR] >> text=calibration v2")
+    versions = api(api_server, tokens, "/stations/DASH-STATION/cameras/RR/versions")["items"]
+    assert [v["calibration_version"] for v in versions] == [1, 2]
+    assert versions[-1]["correction"] == {"k1": 1.0004, "b": -0.125} and versions[-1]["created_by"] == "user:engineer-1"
     assert not viewer.js_errors and not page.js_errors
 
 
