@@ -44,7 +44,7 @@ def fit_circle(points: np.ndarray, iterations: int = 5,
     """Robust geometric circle fit: algebraic start, then Gauss-Newton with Tukey weights
     (times each point's `precision`, its inverse variance up to a factor, where given).
 
-    Returns centre (2,), radius and the final weights (0 for outliers).
+    Returns centre (2,), radius and the final Tukey weights (0 for outliers).
     """
     x, y = points[:, 0], points[:, 1]
     A = np.stack([x, y, np.ones_like(x)], axis=1)
@@ -52,6 +52,7 @@ def fit_circle(points: np.ndarray, iterations: int = 5,
     centre = sol[:2] / 2.0
     radius = float(np.sqrt(sol[2] + centre @ centre))
     weights = np.ones(len(points))
+    precision = np.ones(len(points)) if precision is None else precision
     for _ in range(iterations):
         diff = points - centre
         dist = np.linalg.norm(diff, axis=1)
@@ -59,10 +60,8 @@ def fit_circle(points: np.ndarray, iterations: int = 5,
         scale = 1.4826 * np.median(np.abs(res[weights > 0] - np.median(res[weights > 0]))) + 1e-4
         c = 4.685 * max(scale, 0.02)
         weights = np.where(np.abs(res) < c, (1 - (res / c) ** 2) ** 2, 0.0)
-        if precision is not None:
-            weights = weights * precision
         J = np.column_stack([-diff[:, 0] / dist, -diff[:, 1] / dist, -np.ones_like(dist)])
-        Jw = J * weights[:, None]
+        Jw = J * (weights * precision)[:, None]
         step = np.linalg.solve(Jw.T @ J + 1e-12 * np.eye(3), -Jw.T @ res)
         centre = centre + step[:2]
         radius += step[2]
@@ -184,7 +183,7 @@ def _refine_circle(grey, camera, centre, radius, polarity, half_window, n_angles
     precision = np.minimum((strength / np.median(strength)) ** 2, 4.0)
     fit_centre, fit_radius, weights = fit_circle(pts[good], precision=precision)
     inlier = np.zeros(n_angles, bool)
-    inlier[np.flatnonzero(good)[weights > 0.05 * precision]] = True
+    inlier[np.flatnonzero(good)[weights > 0.05]] = True
     return fit_centre, fit_radius, inlier, pts, edges, mm_per_px
 
 
