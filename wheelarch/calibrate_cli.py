@@ -264,7 +264,9 @@ def correction(
     """Measure each frame of the series and fit H = k1 H_raw + b (exit 0, 2 bad input or too few samples)."""
     from sim.series import HEIGHTS_FILE, read_heights
     from wheelarch.files import InputFileError, load_station, load_vehicle_models, pick_vehicle_model, read_image
+    from workers.localisers import make_localiser
     from workers.vision.calibration import CalibrationError, correction_from_series
+    from workers.vision.pipeline import Settings
     from workers.vision.calibration_report import correction_plots
 
     try:
@@ -282,7 +284,7 @@ def correction(
     frames = ((name, lambda name=name: read_image(series / name), true) for name, true in rows)
     try:
         res = correction_from_series(frames, st.cameras[camera], model, camera, min_samples=min_samples,
-                                     count=len(rows))
+                                     count=len(rows), settings=Settings(localiser=make_localiser("detector")))
     except CalibrationError as exc:
         fail(f"{series}: {exc}")
     fit = res.fit

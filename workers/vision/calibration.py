@@ -24,7 +24,7 @@ import numpy as np
 
 from workers.vision.config import STATION_FORMAT, ConfigError, VehicleModel, parse_station
 from workers.vision.geometry import Camera, rotation_angles_deg
-from workers.vision.pipeline import measure_frame, prepare_camera
+from workers.vision.pipeline import Settings, measure_frame, prepare_camera, to_grey
 
 Progress = Callable[[float, str], None] | None
 BOARD_KINDS = ("circles", "acircles", "chessboard")
@@ -127,18 +127,10 @@ def _orient_symmetric(points: np.ndarray, board: BoardSpec) -> np.ndarray:
     return points
 
 
-def grey_image(image: np.ndarray) -> np.ndarray:
-    if image.ndim == 2:
-        return image
-    if image.ndim == 3 and image.shape[2] == 1:
-        return image[:, :, 0]
-    return cv2.cvtColor(image, cv2.COLOR_BGR2GRAY)
-
-
 def detect_board(image: np.ndarray, board: BoardSpec) -> Detection | None:
     """Find the board; None when it is not fully visible. Chessboard corners go through
     cornerSubPix, circle centres through the grey-level centroid (see module doc)."""
-    grey = grey_image(image)
+    grey = to_grey(image)
     if board.kind == "chessboard":
         found, corners = cv2.findChessboardCorners(
             grey, board.pattern_size, flags=cv2.CALIB_CB_ADAPTIVE_THRESH | cv2.CALIB_CB_NORMALIZE_IMAGE)
@@ -697,8 +689,9 @@ class SeriesCorrection:
 def correction_from_series(frames: Iterable[tuple[str, Callable[[], np.ndarray], float]], camera: Camera,
                            model: VehicleModel,
                            position: str, *, min_samples: int = 100, count: int | None = None,
-                           progress: Progress = None) -> SeriesCorrection:
-    """Measure each (name, load, true height) with the default pipeline and fit H = k1 H_raw + b.
+                           progress: Progress = None, settings: Settings | None = None) -> SeriesCorrection:
+    """Measure each (name, load, true height) with the default pipeline (`settings`: the hub
+    localiser the workers measure with) and fit H = k1 H_raw + b.
 
     `load()` returns the frame (ValueError: unreadable, the frame is rejected), so a caller can
     read frames one at a time. The fit uses the raw heights: whatever correction `camera`
@@ -713,7 +706,7 @@ def correction_from_series(frames: Iterable[tuple[str, Callable[[], np.ndarray],
         except ValueError as exc:
             rejected.append((name, f"unreadable_image: {exc}"))
             continue
-        result = measure_frame(image, prepared, model, position)
+        result = measure_frame(image, prepared, model, position, settings)
         if result.ok:
             names.append(name)
             raw.append(result.arch_height_raw_mm)

@@ -11,16 +11,12 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from workers.vision.pipeline import to_grey
+
 
 def focus_score(image: np.ndarray) -> float:
-    grey = cv2.cvtColor(image, cv2.COLOR_BGR2GRAY) if image.ndim == 3 else image
+    grey = to_grey(image)
     small = cv2.pyrDown(cv2.pyrDown(grey.astype(np.float32)))
     gx = cv2.Sobel(small, cv2.CV_32F, 1, 0, ksize=3)
     gy = cv2.Sobel(small, cv2.CV_32F, 0, 1, ksize=3)
     return float(np.mean(gx * gx + gy * gy))
-
-
-def sharpest(images: list[np.ndarray]) -> int:
-    """Index of the sharpest frame (the first of equals)."""
-    scores = [focus_score(im) for im in images]
-    return int(np.argmax(scores))
