@@ -26,7 +26,7 @@ def make_localiser(name: str = "detector", model_path: str | Path | None = None)
     return DetectorHubLocaliser(load_hub_detector(model_path or DEFAULT_DETECTOR_MODEL), ClassicalHubLocaliser())
 
 
-def load_hub_detector(path: str | Path, threads: int = 1):
+def load_hub_detector(path: str | Path):
     from workers.vision.detector import HubDetector
 
     path = Path(path)
@@ -37,6 +37,6 @@ def load_hub_detector(path: str | Path, threads: int = 1):
     except OSError as exc:
         raise InputFileError(f"{path}: cannot read the detector model ({exc})") from None
     try:
-        return HubDetector.from_bytes(data, threads=threads)
+        return HubDetector.from_bytes(data)
     except Exception as exc:  # onnxruntime raises its own exception types for a broken model
         raise InputFileError(f"{path}: not a usable ONNX detector model ({exc.__class__.__name__})") from None

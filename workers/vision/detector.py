@@ -122,18 +122,17 @@ def decode(heatmap: np.ndarray, boxes: np.ndarray, min_peak: float = PEAK_SCORE)
 class HubDetector:
     """An onnxruntime session of the hub detector: frame -> boxes in full-resolution pixels."""
 
-    def __init__(self, session, mirror: bool = True) -> None:
+    def __init__(self, session) -> None:
         self.session = session
-        self.mirror = mirror
         self.input_name = session.get_inputs()[0].name
 
     @classmethod
-    def from_bytes(cls, model: bytes, threads: int = 1) -> "HubDetector":
+    def from_bytes(cls, model: bytes) -> "HubDetector":
         import onnxruntime as ort
 
         options = ort.SessionOptions()
         # one worker core per frame: the station's throughput comes from parallel workers
-        options.intra_op_num_threads = threads
+        options.intra_op_num_threads = 1
         options.inter_op_num_threads = 1
         options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
         return cls(ort.InferenceSession(model, options, providers=["CPUExecutionProvider"]))
@@ -145,12 +144,11 @@ class HubDetector:
         with its mirrored twin, which halves the network's left/right bias for one more pass.
         """
         small, lb = letterbox(grey)
-        batch = np.stack([small, small[:, ::-1]] if self.mirror else [small])[:, None].astype(np.float32) / 255.0
+        batch = np.stack([small, small[:, ::-1]])[:, None].astype(np.float32) / 255.0
         heatmap, boxes = self.session.run(None, {self.input_name: batch})
         found, scores = decode(heatmap[0, 0], boxes[0], min_peak)
-        if self.mirror:
-            mirrored, mirrored_scores = decode(heatmap[1, 0], boxes[1], min_peak)
-            found, scores = merge_mirrored(found, scores, mirrored, mirrored_scores, small.shape[1])
+        mirrored, mirrored_scores = decode(heatmap[1, 0], boxes[1], min_peak)
+        found, scores = merge_mirrored(found, scores, mirrored, mirrored_scores, small.shape[1])
         return lb.to_full(found), scores
 
 
