@@ -127,8 +127,8 @@ def coverage_plot(res: IntrinsicsResult) -> np.ndarray:
     scale = VECTOR_CANVAS_WIDTH / w
     height = int(round(h * scale))
     count = np.zeros((height, VECTOR_CANVAS_WIDTH), np.float32)
-    for view in res.views:
-        hull = cv2.convexHull((view.points * scale).astype(np.float32))
+    hulls = [cv2.convexHull((view.points * scale).astype(np.float32)) for view in res.views]
+    for hull in hulls:
         mask = np.zeros_like(count, np.uint8)
         cv2.fillConvexPoly(mask, np.round(hull).astype(np.int32), 1)
         count += mask
@@ -137,9 +137,8 @@ def coverage_plot(res: IntrinsicsResult) -> np.ndarray:
     img[40:, :, 0] = 255
     img[40:, :, 1] = shade
     img[40:, :, 2] = shade
-    for view in res.views:
-        hull = cv2.convexHull((view.points * scale).astype(np.float32)).astype(np.int32)
-        cv2.polylines(img[40:], [hull], True, BLUE, 1, cv2.LINE_AA)
+    for hull in hulls:
+        cv2.polylines(img[40:], [hull.astype(np.int32)], True, BLUE, 1, cv2.LINE_AA)
     cv2.rectangle(img, (0, 40), (img.shape[1] - 1, img.shape[0] - 1), BLACK, 1)
     _text(img, f"coverage {res.coverage:.0%} of the image by {len(res.views)} views, "
                f"tilt spread {res.tilt_spread_deg:.1f} deg", (8, 26), 0.55)

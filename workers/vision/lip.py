@@ -35,8 +35,8 @@ LOG_FLOOR_DN = 4.0  # keeps the noise of near-black pixels from dominating contr
 MIN_STEP_RATIO = 1.2  # the lip is at least this much brighter than the well below it
 MIN_LINE_SHARE = 0.4  # of the lines over the full span, the final curve must hold on this share
 MODEL_AGREEMENT_MM = 0.15  # step-model and derivative lip heights further apart: keep the derivative's
-TWO_STEP_EVIDENCE = 50.0
-BAND_MIN_GAP_BLURS = 3.0  # two steps closer than this are one edge whose profile is not quite Gaussian  # residual drop, in noise variances, for a two-step rise to count
+TWO_STEP_EVIDENCE = 50.0  # residual drop, in noise variances, for a two-step rise to count
+BAND_MIN_GAP_BLURS = 3.0  # two steps closer than this are one edge whose profile is not quite Gaussian
 
 
 @dataclass(frozen=True)
@@ -325,8 +325,7 @@ def _aligned_rise_model(grey, camera, xs, lip_y, expected, rise: RiseModel, blur
     """The rise's model on the mean of all lines aligned on the tracked curve (z_edge relative
     to it); the central lines' model where the two disagree on what the rise is."""
     offsets = np.arange(-7.0, 10.0, STEP_MM)
-    profiles, _ = _sample_lines(grey, camera, xs, lip_y, expected[:, None] + offsets[None, :])
-    seen = np.isfinite(profiles).all(axis=1)
+    profiles, seen = _aligned_profiles(grey, camera, xs, lip_y, expected, offsets)
     if seen.sum() < 5:
         return rise
     mean = profiles[seen].mean(axis=0)
