@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import math
 import os
 from dataclasses import dataclass
@@ -12,6 +11,7 @@ import numpy as np
 from tqdm import tqdm
 
 from sim.catalog import MODELS
+from sim.dataset import read_truth
 from wheelarch.files import load_station, load_vehicle_models, read_image
 from workers.vision.calibration import fit_linear_correction
 from workers.vision.methods import measure_wheel_with, measure_with, prepare
@@ -51,7 +51,7 @@ def measure_truth_file(truth_path: Path, method: str, progress: bool = False, de
                        localiser=None) -> list[FrameOutcome]:
     """Measure every frame listed in a ground-truth file with one method (and hub localiser)."""
     folder = truth_path.parent
-    lines = [json.loads(line) for line in truth_path.read_text().splitlines() if line.strip()]
+    lines = read_truth(truth_path)
     stations, models, prepared = {}, {}, {}
     outcomes = []
     for line in tqdm(lines, desc=desc, disable=not progress, unit="frame"):
@@ -69,18 +69,15 @@ def measure_truth_file(truth_path: Path, method: str, progress: bool = False, de
         model = models[models_file][line["model"]]
         result = measure_with(method, read_image(folder / line["image"]), prepared[key], model, line["camera"],
                               localiser)
-        outcomes.append(
-            FrameOutcome(
-                model=line["model"],
-                camera=line["camera"],
-                true_mm=float(line["arch_height_mm"]),
-                measured_mm=result.arch_height_mm if result.ok else None,
-                raw_mm=result.arch_height_raw_mm if result.ok else None,
-                reason=result.reason,
-                localiser=result.localiser,
-            )
-        )
+        outcomes.append(_outcome(line["model"], line["camera"], float(line["arch_height_mm"]), result))
     return outcomes
+
+
+def _outcome(model: str, camera: str, true_mm: float, result) -> FrameOutcome:
+    return FrameOutcome(model=model, camera=camera, true_mm=true_mm,
+                        measured_mm=result.arch_height_mm if result.ok else None,
+                        raw_mm=result.arch_height_raw_mm if result.ok else None,
+                        reason=result.reason, localiser=result.localiser)
 
 
 def measure_bursts(truth_path: Path, method: str, burst: int, progress: bool = False,
@@ -88,7 +85,7 @@ def measure_bursts(truth_path: Path, method: str, burst: int, progress: bool = F
     """Consecutive groups of `burst` frames of one wheel (one station, camera and model), each
     combined into one measurement."""
     folder = truth_path.parent
-    lines = [json.loads(line) for line in truth_path.read_text().splitlines() if line.strip()]
+    lines = read_truth(truth_path)
     first = lines[0]
     camera = load_station(folder / first["station"]).cameras[first["camera"]]
     model = load_vehicle_models(folder / first.get("models", "models.json"))[first["model"]]
@@ -98,13 +95,8 @@ def measure_bursts(truth_path: Path, method: str, burst: int, progress: bool = F
         group = lines[start:start + burst]
         frames = [read_image(folder / line["image"]) for line in group]
         result, _ = measure_wheel_with(method, frames, prepared, model, first["camera"], localiser)
-        outcomes.append(FrameOutcome(
-            model=first["model"], camera=first["camera"],
-            true_mm=float(np.mean([line["arch_height_mm"] for line in group])),
-            measured_mm=result.arch_height_mm if result.ok else None,
-            raw_mm=result.arch_height_raw_mm if result.ok else None,
-            reason=result.reason,
-        ))
+        true_mm = float(np.mean([line["arch_height_mm"] for line in group]))
+        outcomes.append(_outcome(first["model"], first["camera"], true_mm, result))
     return outcomes
 
 

@@ -41,7 +41,7 @@ def _single_thread() -> None:
     cv2.setNumThreads(1)
 
 
-def _write_json(report: dict, out: Path | None) -> None:
+def _write_json(report: dict | list, out: Path | None) -> None:
     if out is not None:
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(json.dumps(report, indent=2) + "\n")
@@ -157,10 +157,7 @@ def faults(
     except ValueError as exc:
         fail(str(exc))
     typer.echo(format_faults(results))
-    if json_out is not None:
-        json_out.parent.mkdir(parents=True, exist_ok=True)
-        json_out.write_text(json.dumps(results, indent=2) + "\n")
-        typer.echo(f"wrote {json_out}")
+    _write_json(results, json_out)
 
 
 @app.command()

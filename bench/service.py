@@ -14,6 +14,7 @@ import time
 from datetime import UTC, datetime
 
 import httpx
+import numpy as np
 from sqlalchemy import func, select
 
 from backend.line import post_car, render_line_set, twin_cars
@@ -24,10 +25,7 @@ POLL_S = 0.01
 
 
 def percentile(values: list[float], q: float) -> float:
-    ordered = sorted(values)
-    k = (len(ordered) - 1) * q
-    lo, hi = int(k), min(int(k) + 1, len(ordered) - 1)
-    return ordered[lo] + (ordered[hi] - ordered[lo]) * (k - lo)
+    return float(np.percentile(values, 100.0 * q))
 
 
 def run_service_bench(workers: int = 1, cars: int = 30, embedded: bool = False, in_flight: int | None = None,
