@@ -12,6 +12,7 @@ from __future__ import annotations
 import hashlib
 import json
 from dataclasses import asdict, dataclass
+from functools import cached_property
 from pathlib import Path
 
 import cv2
@@ -81,7 +82,7 @@ class TwinCamera:
             path = self.truth_path().parent / self.truth(model_code, index, position)["image"]
             data = path.read_bytes()
             return Shot(decode_image(data), data, "image/png" if path.suffix == ".png" else "image/jpeg")
-        path = self._settings_dir() / f"{position}_{model_code}_{index:05d}.png"
+        path = self._settings_dir / f"{position}_{model_code}_{index:05d}.png"
         if not path.exists():
             camera = self.station.cameras[position]
             model = MODELS[model_code]
@@ -111,7 +112,9 @@ class TwinCamera:
                 shots.append(Shot(shake(steady.image, float(rng.uniform(*SHAKE_PX)), float(rng.uniform(0, np.pi)))))
         return shots
 
+    @cached_property
     def _settings_dir(self) -> Path:
+        """The cache folder of this camera's setting (fixed for the camera's life)."""
         doc = {"version": SIM_VERSION, "seed": self.seed, "oot": self.oot, "settings": asdict(self.settings),
                "station": self.station.to_dict(), "models": {c: m.to_dict() for c, m in sorted(MODELS.items())}}
         key = hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()[:16]
