@@ -187,15 +187,22 @@ async def event_stream(
                 if len(backlog) < BATCH:
                     break
                 cursor = backlog[-1]["id"]
+            next_check = time.monotonic() + heartbeat_s
             while True:
                 try:
-                    ev = await asyncio.wait_for(queue.get(), timeout=heartbeat_s)
+                    ev = await asyncio.wait_for(queue.get(), timeout=max(next_check - time.monotonic(), 0.0))
                 except TimeoutError:
-                    # a stream outlives its token's check: ask again (revoked, expired, user disabled)
+                    ev = None
+                if time.monotonic() >= next_check:
+                    # a stream outlives its token's check: ask again (revoked, expired, user disabled),
+                    # on a clock, so that a busy line's events do not put the check off
                     if queue in feed.dropped or not await run_in_threadpool(still_allowed, feed.sessions,
                                                                              creds.credentials):
                         return
-                    yield b": keep-alive\n\n"
+                    next_check = time.monotonic() + heartbeat_s
+                    if ev is None:
+                        yield b": keep-alive\n\n"
+                if ev is None:
                     continue
                 if ev["id"] <= start or ev["id"] in sent:
                     continue
