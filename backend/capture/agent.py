@@ -117,14 +117,14 @@ class Agent:
         """Post the spool in order until it is empty (or the deadline/stop); returns what is left."""
         wait = BACKOFF_S[0]
         while not self._stop.is_set():
-            pending = self.spool.pending()
-            if not pending:
+            car = self.spool.oldest()
+            if car is None:
                 return 0
-            outcome = self.post(pending[0])
+            outcome = self.post(car)
             if outcome == "retry":
                 self.stats.retries += 1
                 if deadline is not None and time.monotonic() + wait > deadline:
-                    return len(pending)
+                    return len(self.spool)
                 self._stop.wait(wait)
                 wait = min(wait * 2, BACKOFF_S[1])
             else:

@@ -105,6 +105,14 @@ class Spool:
         return [SpooledCar(p, json.loads((p / META).read_text())) for p in sorted(self.queue.iterdir())
                 if (p / META).exists()]
 
+    def oldest(self) -> SpooledCar | None:
+        """The queued car captured first; only its own metadata is read (a backlog replays in
+        linear time)."""
+        for path in sorted(self.queue.iterdir()):
+            if (path / META).exists():
+                return SpooledCar(path, json.loads((path / META).read_text()))
+        return None
+
     def __len__(self) -> int:
         return sum(1 for _ in self.queue.iterdir())
 
