@@ -104,7 +104,6 @@ def simulate(url: str, keys: dict[str, str], jph: float, duration_s: float, spoo
 
     camera = TwinCamera(seed=seed)
     camera.truth_path()  # render (or find) the set before the clock starts
-    rng = random.Random(seed)
     agents = {station: Agent(station, TwinSource(camera, list(POSITIONS), seed=seed + n), Spool(spool_root / station),
                              url, key, echo=echo) for n, (station, key) in enumerate(keys.items())}
     triggered = {station: 0 for station in agents}
@@ -112,7 +111,8 @@ def simulate(url: str, keys: dict[str, str], jph: float, duration_s: float, spoo
         agent.start()
     stop = threading.Event()
 
-    def station_line(station: str, agent: Agent, offset_s: float) -> None:
+    def station_line(station: str, agent: Agent, offset_s: float, rng: random.Random) -> None:
+        # each station its own draws: threads sharing one generator would make a run unrepeatable
         interval = 3600.0 / jph
         next_at = time.monotonic() + offset_s
         end = time.monotonic() + duration_s
@@ -130,7 +130,8 @@ def simulate(url: str, keys: dict[str, str], jph: float, duration_s: float, spoo
                 echo(f"line: {station} {vin}: {exc}")
             next_at += interval
 
-    threads = [threading.Thread(target=station_line, args=(s, a, k * 3600.0 / jph / len(agents)), daemon=True)
+    threads = [threading.Thread(target=station_line, daemon=True,
+                                args=(s, a, k * 3600.0 / jph / len(agents), random.Random(seed + k)))
                for k, (s, a) in enumerate(agents.items())]
     try:
         for t in threads:
