@@ -52,9 +52,8 @@ def _field(text: str | None) -> str:
     return (text or "").replace("\r", " ").replace("\n", " ")
 
 
-def to_dfq(rows: list[ExportRow], model: str, position: str, nominal: float, tolerance: float,
-           model_name: str | None = None) -> str:
-    lines = ["K0100 1", f"K1001 {_field(model)}", f"K1002 {_field(model_name or 'vehicle model ' + model)}",
+def to_dfq(rows: list[ExportRow], model: str, position: str, nominal: float, tolerance: float) -> str:
+    lines = ["K0100 1", f"K1001 {_field(model)}", f"K1002 {_field('vehicle model ' + model)}",
              f"K2001/1 H_{position}", f"K2002/1 wheel-arch height {position}", f"K2101/1 {nominal!r}",
              f"K2110/1 {nominal - tolerance!r}", f"K2111/1 {nominal + tolerance!r}", "K2142/1 mm"]
     for r in rows:

@@ -52,7 +52,6 @@ def test_overview_cells_equal_the_spc_engine(client, tokens, overview_series):
         assert cell["wheels"] == 80 and cell["nok"] == nok and cell["nok_rate"] == pytest.approx(nok / 80)
     assert cells["FL"]["nok"] == 1
     assert cells["FR"] == {**cells["FR"], "wheels": 0, "cpk": None, "nok_rate": None}
-    cars = doc["cars"]
     cars = client.get("/api/v1/overview", params={**window, "station": "OVW-1"}, headers=bearer(tokens["viewer"])).json()
     assert cars["models"] == ["OVW"]
     cars, trend = cars["cars"], cars["trend"]

@@ -18,9 +18,9 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from backend.api.deps import allow, get_db
 from backend.errors import APIError
 from backend.inspections import FilePart, create_inspection, mark_enqueued, parse_captured_at, parse_form
-from backend.models import Inspection, WheelResult
+from backend.models import Event, Inspection, WheelResult
 from backend.principal import Principal
-from backend.results import inspection_json
+from backend.results import event_json, inspection_json
 from backend.security import READ, SUBMIT
 from wheelarch.files import decode_image
 from workers.celery_app import send_measure
@@ -231,8 +231,5 @@ def annotated_frame(
 def events(_: Annotated[Principal, Depends(allow(READ))], db: Annotated[Session, Depends(get_db)],
            after: Annotated[int, Query(ge=0, description="the last event id seen")] = 0,
            limit: Annotated[int, Query(ge=1, le=500)] = 100):
-    from backend.models import Event
-    from backend.results import event_json
-
     rows = db.scalars(select(Event).where(Event.id > after).order_by(Event.id).limit(limit))
     return {"items": [event_json(e) for e in rows]}
