@@ -61,6 +61,14 @@ export async function imageUrl(path, params) {
   return URL.createObjectURL(await resp.blob());
 }
 
+// The image into an <img>: its object URL is let go once the image is decoded (a live view left
+// open all shift would otherwise hold every frame it ever showed).
+export async function loadImage(img, path, params) {
+  const url = await imageUrl(path, params);
+  img.addEventListener("load", () => URL.revokeObjectURL(url), { once: true });
+  img.src = url;
+}
+
 export async function download(path, params, filename) {
   const url = await imageUrl(path, params);
   const a = document.createElement("a");

@@ -39,7 +39,7 @@ export function field(label, control) {
 export function zoom(src) {
   const close = () => { overlay.remove(); document.removeEventListener("keydown", onKey); };
   const onKey = (ev) => { if (ev.key === "Escape") close(); };
-  const overlay = h("div", { class: "zoom", onclick: close, title: "click or Esc to close" }, h("img", { src, alt: "zoomed frame" }));
+  const overlay = h("div", { class: "zoom", onclick: close, title: "click or Esc to close" }, h("img", { src, alt: "zoomed frame", onload: () => URL.revokeObjectURL(src) }));
   document.addEventListener("keydown", onKey);
   document.body.append(overlay);
 }

@@ -1,5 +1,5 @@
 // Inspections: search by VIN / model / station / date / verdict; one inspection with its four frames.
-import { api, imageUrl } from "../api.js";
+import { api, imageUrl, loadImage } from "../api.js";
 import { setParams } from "../app.js";
 import { clear, errorBox, field, h, select, zoom } from "../dom.js";
 import { fromLocalInput, localInput, num, verdictBadge, when } from "../format.js";
@@ -67,7 +67,7 @@ async function detailPage(root, id) {
     const w = wheels[p];
     const img = h("img", { alt: "" });
     const path = `/inspections/${insp.id}/frames/${p}/annotated`;
-    imageUrl(path, { width: 1024 }).then((url) => { img.src = url; img.alt = `annotated frame ${p}`; })
+    loadImage(img, path, { width: 1024 }).then(() => { img.alt = `annotated frame ${p}`; })
       .catch((err) => img.replaceWith(errorBox(err)));
     img.addEventListener("click", () => imageUrl(path).then(zoom));
     return h("figure", { dataset: { position: p } }, img, h("figcaption", {}, h("b", {}, p),

@@ -1,5 +1,5 @@
 // Live station view: the last car's four wheels as the station sees them, updated as results are stored.
-import { api, imageUrl, liveEvents } from "../api.js";
+import { api, imageUrl, liveEvents, loadImage } from "../api.js";
 import { clear, field, h, select, zoom } from "../dom.js";
 import { num, verdictBadge, when } from "../format.js";
 
@@ -24,7 +24,7 @@ function tile(insp, w) {
   // no alt text while loading (Chromium would draw a broken-image box); named once it is there
   const thumb = h("img", { class: "thumb", alt: "", title: "click to zoom" });
   const base = `/inspections/${insp.id}/frames/${w.position}/annotated`;
-  imageUrl(base, { width: 480 }).then((url) => { thumb.src = url; thumb.alt = `annotated frame ${w.position}`; })
+  loadImage(thumb, base, { width: 480 }).then(() => { thumb.alt = `annotated frame ${w.position}`; })
     .catch(() => { thumb.alt = "frame not available"; });
   thumb.addEventListener("click", () => imageUrl(base).then(zoom).catch(() => {}));
   const rim = h("dd", { "data-field": "rim" }, "…");
