@@ -70,22 +70,36 @@ def frames(twin_car):
     }
 
 
-CASES = ["truncated_png", "truncated_jpeg", "corrupt_png", "garbage", "png_bomb_20000", "jpeg_bomb_60000",
-         "one_pixel", "tiff_16bit", "tiff_float", "png_16bit", "grey_alpha", "webp", "zero_length",
-         "huge_metadata", "wrong_size"]
+# each case's code and the words of its reason: refused for what it is, not for something else
+CASES = {
+    "truncated_png": ("not_an_image", "truncated PNG"),
+    "truncated_jpeg": ("not_an_image", "truncated JPEG"),
+    "corrupt_png": ("not_an_image", "not a decodable PNG"),
+    "garbage": ("not_an_image", "over the 60000000 limit"),  # its random header claims a huge size
+    "png_bomb_20000": ("not_an_image", "400000000 pixels is over"),
+    "jpeg_bomb_60000": ("not_an_image", "3600000000 pixels is over"),
+    "one_pixel": ("image_size_mismatch", "is 1x1"),
+    "tiff_16bit": ("not_an_image", "uint16 pixels"),
+    "tiff_float": ("not_an_image", "float32 pixels"),
+    "png_16bit": ("not_an_image", "uint16 pixels"),
+    "grey_alpha": ("not_an_image", "grey + alpha"),
+    "webp": ("not_an_image", "not a PNG, JPEG, BMP or TIFF"),
+    "zero_length": ("not_an_image", "empty file"),
+    "huge_metadata": ("not_an_image", "of metadata or padding"),
+    "wrong_size": ("image_size_mismatch", "is 1024x768"),
+}
 
 
-@pytest.mark.parametrize("case", CASES)
+@pytest.mark.parametrize("case", list(CASES))
 def test_a_hostile_frame_is_refused_with_a_code(case, frames, client, tokens, twin_car):
-    data, files = car_form(twin_car, vin=f"WHOSTILE{CASES.index(case):08d}")
+    data, files = car_form(twin_car, vin=f"WHOSTILE{list(CASES).index(case):08d}")
     files = [(pos, (f"{case}.png", frames[case], "image/png")) if pos == "FL" else (pos, part)
              for pos, part in files]
     resp = client.post("/api/v1/inspections", data=data, files=files, headers=bearer(tokens["station"]))
     assert 400 <= resp.status_code < 500, (case, resp.status_code, resp.text[:300])
     body = resp.json()
-    assert body["code"] in ("not_an_image", "image_size_mismatch", "upload_too_large", "missing_frames",
-                            "image_metadata_too_large"), body
-    assert body["field"] == "FL" or body["code"] == "upload_too_large", body
+    code, reason = CASES[case]
+    assert body["code"] == code and reason in body["message"] and body["field"] == "FL", body
 
 
 FIELD_CASES = {
