@@ -15,9 +15,12 @@ Per fault a burst of cars goes through the agent while the fault strikes:
 
 Then it waits for every car and counts: submitted (cars the agent captured), stored (cars with a
 stored result), duplicated (a second inspection of a car, a second result of a wheel, a second
-webhook of an inspection), webhooks (inspections the receiver got), and requeued (cars whose
-message the sweeper sent again: lost with the worker or the broker, or waiting behind others
-longer than lost_after_s; a repeat must not count twice). Nothing is asserted here.
+webhook message of an inspection), webhooks (inspections the receiver got), resent (the same
+webhook message posted again: a worker killed after its POST and before it recorded the answer
+leaves the delivery pending, so it is sent again with the same webhook-id, which Standard Webhooks
+receivers drop; at-least-once is all HTTP allows there) and requeued (cars whose message the
+sweeper sent again: lost with the worker or the broker, or waiting behind others longer than
+lost_after_s; a repeat must not count twice). Nothing is asserted here.
 """
 
 from __future__ import annotations
@@ -143,15 +146,16 @@ def _run_fault(fault, prefix, stack, redis, pg, receiver, camera, config, folder
             spooled_during_outage = len(spool)
             stack.start_api()
         settle = _wait(lambda: len(spool) == 0 and stored_counts(stack.sessions, prefix)["stored"] == len(captured)
-                       and len(_webhooks(receiver, prefix)) == len(captured), config.settle_timeout_s, None)
+                       and len(_webhooks(receiver, prefix)[0]) == len(captured), config.settle_timeout_s, None)
         time.sleep(2 * config.sweep_interval_s)  # a late repeat would show now
     finally:
         agent.stop()
     counts = stored_counts(stack.sessions, prefix)
-    hooks = _webhooks(receiver, prefix)
-    duplicated = counts["duplicated"] + sum(n - 1 for n in hooks.values())
-    result = {"fault": fault, "submitted": len(captured), "stored": counts["stored"], "duplicated": duplicated,
-              "webhooks": len(hooks), "lost": len(captured) - counts["stored"], "settled": settle,
+    hooks, posts = _webhooks(receiver, prefix)
+    messages = sum(len(ids) for ids in hooks.values())
+    result = {"fault": fault, "submitted": len(captured), "stored": counts["stored"],
+              "duplicated": counts["duplicated"] + messages - len(hooks), "webhooks": len(hooks),
+              "lost": len(captured) - counts["stored"], "resent": posts - messages, "settled": settle,
               "seconds": round(time.monotonic() - t0, 1), "agent_retries": agent.stats.retries,
               "agent_repeats": agent.stats.repeats, "requeued": _requeued(stack, prefix, config.lost_after_s)}
     if fault == "stop_api":
@@ -160,13 +164,16 @@ def _run_fault(fault, prefix, stack, redis, pg, receiver, camera, config, folder
     return result
 
 
-def _webhooks(receiver: Receiver, prefix: str) -> dict[str, int]:
-    """Inspection id -> how many webhooks the MES got for it (this fault's cars only)."""
-    counts: dict[str, int] = {}
-    for doc in receiver.inspections():
+def _webhooks(receiver: Receiver, prefix: str) -> tuple[dict[str, set[str]], int]:
+    """Inspection id -> the webhook messages (ids) the MES got for it, and the POSTs it got (this
+    fault's cars only)."""
+    messages: dict[str, set[str]] = {}
+    posts = 0
+    for message_id, doc in receiver.messages():
         if doc["vin"].startswith(prefix):
-            counts[doc["id"]] = counts.get(doc["id"], 0) + 1
-    return counts
+            messages.setdefault(doc["id"], set()).add(message_id)
+            posts += 1
+    return messages, posts
 
 
 def _requeued(stack: ServiceStack, prefix: str, lost_after_s: float) -> int:
@@ -200,8 +207,8 @@ def _wait(predicate, timeout_s: float, what: str | None) -> bool:
 
 def format_faults(results: list[dict]) -> str:
     lines = [f"{'fault':<18}{'submitted':>10}{'stored':>8}{'duplicated':>11}{'webhooks':>9}{'lost':>6}"
-             f"{'requeued':>9}{'seconds':>9}"]
+             f"{'resent':>7}{'requeued':>9}{'seconds':>9}"]
     for r in results:
         lines.append(f"{r['fault']:<18}{r['submitted']:>10}{r['stored']:>8}{r['duplicated']:>11}{r['webhooks']:>9}"
-                     f"{r['lost']:>6}{r['requeued']:>9}{r['seconds']:>9}")
+                     f"{r['lost']:>6}{r['resent']:>7}{r['requeued']:>9}{r['seconds']:>9}")
     return "\n".join(lines)

@@ -31,10 +31,11 @@ class Receiver:
         self.url = f"http://127.0.0.1:{self.server.server_port}/hook"
         self.thread = threading.Thread(target=self.server.serve_forever, daemon=True)
 
-    def inspections(self) -> list[dict]:
-        """The `data` (an inspection) of every request received, in arrival order."""
+    def messages(self) -> list[tuple[str, dict]]:
+        """(webhook-id, `data`: an inspection) of every request received, in arrival order. A
+        repeated webhook-id is the sender's retry of one message, which an MES drops."""
         with self._lock:
-            return [json.loads(body)["data"] for _, body in self.received]
+            return [(headers["webhook-id"], json.loads(body)["data"]) for headers, body in self.received]
 
     def __enter__(self):
         self.thread.start()
