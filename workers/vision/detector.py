@@ -174,9 +174,26 @@ def merge_mirrored(boxes: np.ndarray, scores: np.ndarray, mirrored: np.ndarray, 
 
 def circle_box(camera: Camera, x_mm: float, z_mm: float, radius_mm: float, plane_y: float = 0.0) -> np.ndarray:
     """Pixel box x0 y0 x1 y1 of the circle (x, plane_y, z), radius r, parallel to the wheel plane."""
-    angle = np.linspace(0.0, 2.0 * np.pi, 360, endpoint=False)  # extremes to 0.01 px on a 350 px rim
-    u, v = camera.project_xz(x_mm + radius_mm * np.cos(angle), z_mm + radius_mm * np.sin(angle), plane_y)
-    return np.array([u.min(), v.min(), u.max(), v.max()])
+    return circle_boxes(camera, np.array([[x_mm, z_mm, radius_mm]]), plane_y)[0]
+
+
+def circle_boxes(camera: Camera, circles: np.ndarray, plane_y: float = 0.0) -> np.ndarray:
+    """circle_box for circles (K, 3) of (x, z, r) in one projection -> boxes (K, 4).
+
+    64 points per circle, each extreme placed by a parabola through its sample and the two
+    beside it: within 0.002 px on a 350 px rim (360 plain samples are within 0.015 px)."""
+    angle = np.arange(64) * (2.0 * np.pi / 64)
+    x, z, r = (circles[:, k, None] for k in range(3))
+    u, v = camera.project_xz(x + r * np.cos(angle), z + r * np.sin(angle), plane_y)
+    rows = np.stack([u, v, -u, -v], axis=1)  # (K, 4, 64), minima: u min, v min, -(u max), -(v max)
+    i = np.argmin(rows, axis=2)[..., None]
+    at = np.take_along_axis(rows, i, axis=2)[..., 0]
+    before = np.take_along_axis(rows, i - 1, axis=2)[..., 0]  # index -1 wraps round the circle
+    after = np.take_along_axis(rows, (i + 1) % len(angle), axis=2)[..., 0]
+    curvature = before - 2.0 * at + after
+    offset = np.divide(0.5 * (before - after), curvature, out=np.zeros_like(at), where=curvature > 1e-12)
+    low = at - 0.25 * (before - after) * offset
+    return low * np.array([1.0, 1.0, -1.0, -1.0])
 
 
 def box_to_plane(camera: Camera, box: np.ndarray, iterations: int = 8) -> tuple[float, float, float, float]:
@@ -185,18 +202,19 @@ def box_to_plane(camera: Camera, box: np.ndarray, iterations: int = 8) -> tuple[
 
     The box centre is not the image of the hub centre (perspective, a pitched camera, the lens),
     so the circle is solved for: Gauss-Newton on (x, z, r), four box edges, starting from the
-    ray through the box centre.
+    ray through the box centre; each step projects the circle and its three nudged copies at once.
     """
     box = np.asarray(box, np.float64)
     centre = camera.intersect_plane_y(np.array([(box[0] + box[2]) / 2, (box[1] + box[3]) / 2]), 0.0)
     probe = camera.project(np.array([[centre[0] - 50.0, 0.0, centre[2]], [centre[0] + 50.0, 0.0, centre[2]]]))
     px_per_mm = np.linalg.norm(probe[1] - probe[0]) / 100.0
     params = np.array([centre[0], centre[2], (box[2] - box[0] + box[3] - box[1]) / 4.0 / px_per_mm])
-    step = np.array([0.5, 0.5, 0.5])
+    step = 0.5
+    nudges = np.vstack([np.zeros(3), step * np.eye(3)])
     for _ in range(iterations):
-        residual = circle_box(camera, *params) - box
-        jac = np.stack([(circle_box(camera, *(params + np.eye(3)[k] * step[k])) - box - residual) / step[k]
-                        for k in range(3)], axis=1)
+        boxes = circle_boxes(camera, params + nudges)
+        residual = boxes[0] - box
+        jac = ((boxes[1:] - boxes[0]) / step).T
         delta = np.linalg.lstsq(jac, -residual, rcond=None)[0]
         params = params + delta
         if np.abs(delta).max() < 0.01:  # mm: 1/300 px

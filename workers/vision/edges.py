@@ -48,11 +48,10 @@ def sample_coarse(image: np.ndarray, u: np.ndarray, v: np.ndarray) -> np.ndarray
 
 @dataclass
 class ProfileEdges:
-    """The chosen edge on each profile: position (profile units), strength, width; NaN = none."""
+    """The chosen edge on each profile: position (profile units), strength (peak slope); NaN = none."""
 
     position: np.ndarray
     strength: np.ndarray
-    width: np.ndarray
 
 
 def derivative(profiles: np.ndarray, step: float, sigma: float) -> np.ndarray:
@@ -82,35 +81,16 @@ def strongest_edges(
     bright side clips: a symmetric blur keeps its steepest point on the edge.
     """
     d = polarity * derivative(profiles, step, sigma)
-    if valid is not None:
-        d = np.where(valid, d, -np.inf)
-    d = np.where(np.isfinite(d), d, -np.inf)
+    usable = np.isfinite(d) if valid is None else np.isfinite(d) & valid
+    d = np.where(usable, d, 0.0)  # never a peak: only a positive slope counts
     idx = np.argmax(d, axis=-1)
-    rows = np.arange(d.shape[0])
-    peak = d[rows, idx]
-    sub = peak_subsample(np.where(np.isfinite(d), d, 0.0), idx)
-    width = edge_width(np.where(np.isfinite(d), d, 0.0), idx, step)
-    position = sub * step
-    ok = np.isfinite(peak) & (peak > 0)
+    peak = d[np.arange(d.shape[0]), idx]
+    position = peak_subsample(d, idx) * step
+    ok = peak > 0
     return ProfileEdges(
         position=np.where(ok, position, np.nan),
         strength=np.where(ok, peak, np.nan),
-        width=np.where(ok, width, np.nan),
     )
-
-
-def edge_width(d: np.ndarray, idx: np.ndarray, step: float) -> np.ndarray:
-    """Half-width of the derivative peak at 60.65 % of its height (= sigma of a Gaussian blur)."""
-    n = d.shape[-1]
-    rows = np.arange(d.shape[0])
-    peak = d[rows, idx]
-    level = peak * np.exp(-0.5)
-    k = np.arange(n)[None, :]
-    above = d >= level[:, None]
-    # walk outwards from the peak: first sample below the level on each side
-    left = np.where(~above & (k < idx[:, None]), k, -1).max(axis=1)
-    right = np.where(~above & (k > idx[:, None]), k, n).min(axis=1)
-    return 0.5 * (right - left - 1) * step
 
 
 SATURATION_DN = 250.0  # a sample at or above this may be clipped by the sensor

@@ -84,16 +84,22 @@ class Camera:
         map is exact at every `stride`-th sample and linear between them (its curvature over a
         few pixels is far below 1e-3 px), at a fraction of the cost."""
         n = X.shape[-1]
-        nodes = np.unique(np.append(np.arange(0, n, stride), n - 1))
-        if len(nodes) >= n:
+        segments = -(-n // stride)
+        if n < 2 * stride:
             return self.project_xz(X, Z, plane_y)
-        u_nodes, v_nodes = self.project_xz(X[..., nodes], Z[..., nodes], plane_y)
-        cols = np.arange(n)
-        left = np.clip(np.searchsorted(nodes, cols, side="right") - 1, 0, len(nodes) - 2)
-        frac = (cols - nodes[left]) / (nodes[left + 1] - nodes[left])
-        u = u_nodes[..., left] + frac * (u_nodes[..., left + 1] - u_nodes[..., left])
-        v = v_nodes[..., left] + frac * (v_nodes[..., left + 1] - v_nodes[..., left])
-        return u, v
+        # nodes every `stride` samples along each row, the last one past the row's end if need be
+        # (the row is a straight line: its X, Z extrapolate exactly), so all segments are equal
+        k = np.arange(segments + 1) * stride
+        node_X = X[..., :1] + (X[..., 1:2] - X[..., :1]) * k
+        node_Z = Z[..., :1] + (Z[..., 1:2] - Z[..., :1]) * k
+        u_nodes, v_nodes = self.project_xz(node_X, node_Z, plane_y)
+        frac = np.arange(stride) / stride
+        shape = X.shape[:-1] + (segments * stride,)
+
+        def between(nodes):
+            return (nodes[..., :-1, None] + (nodes[..., 1:] - nodes[..., :-1])[..., None] * frac).reshape(shape)[..., :n]
+
+        return between(u_nodes), between(v_nodes)
 
     def undistort_pixels(self, pixels: np.ndarray, iterations: int = 20) -> np.ndarray:
         """Pixels (..., 2) -> ideal normalised image coordinates (..., 2).

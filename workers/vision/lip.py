@@ -17,7 +17,9 @@ import numpy as np
 from scipy.ndimage import gaussian_filter1d
 from scipy.special import ndtr
 
-from workers.vision.edges import SATURATION_DN, derivative, peak_subsample, refine_clipped_edges, sample_bilinear
+from workers.vision.edges import (
+    SATURATION_DN, derivative, peak_subsample, refine_clipped_edges, sample_bilinear, sample_coarse,
+)
 from workers.vision.geometry import Camera
 from workers.vision.result import Rejected
 
@@ -26,6 +28,7 @@ SELECTION_SPACING_MM = 2.0
 SELECTION_HALF_LINES = 3  # the lip is chosen on lines at hub X +- 6 mm
 TRACK_SPACING_MM = 0.75
 TRACK_HALF_SPAN_MM = 55.0  # and measured on lines at hub X +- 55 mm
+CURVE_DEGREE = 2  # of the polynomial through the line edges
 SEARCH_ABOVE_NOMINAL_MM = 150.0
 SEARCH_START_ABOVE_RIM_MM = 15.0
 TYRE_TOP_MARGIN_MM = 5.0
@@ -50,10 +53,11 @@ class LipEdge:
     edge_points_world: np.ndarray  # (N, 3) used edge points
 
 
-def _sample_lines(grey, camera, xs, lip_y, z_grid):
-    """Grey profiles up vertical lines of the lip plane: xs (L,), z_grid (L, N) -> (L, N), pixels."""
+def _sample_lines(grey, camera, xs, lip_y, z_grid, coarse=False):
+    """Grey profiles up vertical lines of the lip plane: xs (L,), z_grid (L, N) -> (L, N), pixels.
+    `coarse` samples through cv2.remap (1/32 px), for the searches that a precise pass follows."""
     u, v = camera.project_xz_lines(np.broadcast_to(xs[:, None], z_grid.shape), z_grid, lip_y)
-    return sample_bilinear(grey, u, v), (u, v)
+    return (sample_coarse if coarse else sample_bilinear)(grey, u, v), (u, v)
 
 
 def find_lip(
@@ -72,7 +76,8 @@ def find_lip(
     # 1. Choose the lip on the mean of a few central lines, over the whole search range.
     sel_xs = x_hub + SELECTION_SPACING_MM * np.arange(-SELECTION_HALF_LINES, SELECTION_HALF_LINES + 1)
     zs = np.arange(z_lo, z_hi, STEP_MM)
-    profiles, pixels = _sample_lines(grey, camera, sel_xs, lip_y, np.broadcast_to(zs, (len(sel_xs), len(zs))))
+    profiles, pixels = _sample_lines(grey, camera, sel_xs, lip_y, np.broadcast_to(zs, (len(sel_xs), len(zs))),
+                                     coarse=True)
     inside = np.isfinite(profiles).all(axis=0)
     if not inside.any():
         raise Rejected("lip_out_of_view", "the vertical line above the hub leaves the image")
@@ -97,16 +102,17 @@ def find_lip(
     # expected edge wins (not the strongest: a lit roll or the light bar's glare may step up
     # again a few mm above the lip). Where the edge has no derivative peak of its own (the
     # foot of a band's larger rise), every pass fits the rise's step model per line instead.
-    coef = np.array([rise.z_edge, 0.0, 0.0])
+    coef = np.array([rise.z_edge])
     # the span grows step by step: a curve fitted on a short span extrapolates its curvature badly
     passes = ((12.0, 2.5), (25.0, 1.5), (TRACK_HALF_SPAN_MM, 1.2), (TRACK_HALF_SPAN_MM, 0.8))
-    for half_span, window_mm in passes:
+    for k, (half_span, window_mm) in enumerate(passes):
         xs = x_hub + np.arange(-half_span, half_span + 0.5 * TRACK_SPACING_MM, TRACK_SPACING_MM)
-        expected = coef[0] + coef[1] * (xs - x_hub) + coef[2] * (xs - x_hub) ** 2
+        expected = _curve(coef, xs - x_hub)
+        coarse = k < len(passes) - 1  # the last pass gives a height, the others a window
         if rise.edge_hidden:
-            track = _track_by_model(grey, camera, xs, x_hub, lip_y, expected, rise, window_mm)
+            track = _track_by_model(grey, camera, xs, x_hub, lip_y, expected, rise, window_mm, coarse)
         else:
-            track = _track_by_derivative(grey, camera, xs, x_hub, lip_y, expected, sigma_mm, window_mm)
+            track = _track_by_derivative(grey, camera, xs, x_hub, lip_y, expected, sigma_mm, window_mm, coarse)
         height, residual, used, coef, ok, z_lines = track
     # 3. The last pass once more by least squares on the samples (less noisy than a derivative
     # peak, a band's top modelled rather than left to pull the edge), with the rise's model
@@ -156,26 +162,26 @@ def _bright_side_clipped(zs, profile, height) -> bool:
     return bool(above.any() and np.max(profile[above]) >= SATURATION_DN)
 
 
-def _track_by_derivative(grey, camera, xs, x_hub, lip_y, expected, sigma_mm, window_mm):
+def _track_by_derivative(grey, camera, xs, x_hub, lip_y, expected, sigma_mm, window_mm, coarse=False):
     offsets = np.arange(-window_mm - 3 * sigma_mm, window_mm + 3 * sigma_mm + STEP_MM / 2, STEP_MM)
-    profiles, seen = _aligned_profiles(grey, camera, xs, lip_y, expected, offsets)
+    profiles, seen = _aligned_profiles(grey, camera, xs, lip_y, expected, offsets, coarse)
     z_lines, strength = _nearest_peaks(offsets, derivative(profiles, STEP_MM, sigma_mm), np.zeros(len(xs)), window_mm)
     return _fit_lines(xs - x_hub, z_lines + expected, strength, seen)
 
 
-def _track_by_model(grey, camera, xs, x_hub, lip_y, expected, rise: RiseModel, window_mm):
+def _track_by_model(grey, camera, xs, x_hub, lip_y, expected, rise: RiseModel, window_mm, coarse=False):
     if rise.edge_hidden:
         window_mm = min(window_mm, 0.4 * rise.band_gap_mm)  # one gap further up fits the model too
     reach = 3.0 * rise.blur_mm + window_mm
     offsets = np.arange(-reach - 1.0, (rise.band_gap_mm or 0.0) + reach + STEP_MM / 2, STEP_MM)
-    profiles, seen = _aligned_profiles(grey, camera, xs, lip_y, expected, offsets)
+    profiles, seen = _aligned_profiles(grey, camera, xs, lip_y, expected, offsets, coarse)
     z_lines, strength = _step_edges(offsets, profiles, rise.band_gap_mm, rise.blur_mm, window_mm)
     return _fit_lines(xs - x_hub, z_lines + expected, strength, seen)
 
 
-def _aligned_profiles(grey, camera, xs, lip_y, expected, offsets):
+def _aligned_profiles(grey, camera, xs, lip_y, expected, offsets, coarse=False):
     """Profiles up each line at `offsets` about the expected curve; lines leaving the image zeroed."""
-    profiles, _ = _sample_lines(grey, camera, xs, lip_y, expected[:, None] + offsets[None, :])
+    profiles, _ = _sample_lines(grey, camera, xs, lip_y, expected[:, None] + offsets[None, :], coarse)
     seen = np.isfinite(profiles).all(axis=1)
     return np.where(seen[:, None], profiles, 0.0), seen
 
@@ -191,7 +197,7 @@ def _fit_lines(dx, z_lines, strength, seen):
 def _refit_clipped(grey, camera, xs, x_hub, lip_y, coef, sigma_mm):
     """Per-line lip edges from a clipped blurred-step model (blur from the rim), then the curve."""
     dx = xs - x_hub
-    expected = coef[0] + coef[1] * dx + coef[2] * dx * dx
+    expected = _curve(coef, dx)
     offsets = np.arange(-4.0, 3.0 + STEP_MM / 2, STEP_MM)
     line_profiles, _ = _sample_lines(grey, camera, xs, lip_y, expected[:, None] + offsets[None, :])
     # the well's level just below the rise (it may brighten towards the lip)
@@ -257,10 +263,11 @@ def _step_design(z: np.ndarray, starts: np.ndarray, sigma: float) -> np.ndarray:
 
 def _least_squares(X: np.ndarray, Y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Per design X (C, N, P) and data Y (N, L): coefficients (C, P, L) and residual sums (C, L)."""
-    XtX = np.einsum("cnp,cnq->cpq", X, X) + 1e-9 * np.eye(X.shape[2])
-    XtY = np.einsum("cnp,nl->cpl", X, Y)
+    Xt = X.transpose(0, 2, 1)  # matmul, not einsum: BLAS, several times faster here
+    XtX = Xt @ X + 1e-9 * np.eye(X.shape[2])
+    XtY = Xt @ Y
     beta = np.linalg.solve(XtX, XtY)
-    rss = (Y * Y).sum(axis=0)[None, :] - np.einsum("cpl,cpl->cl", beta, XtY)
+    rss = (Y * Y).sum(axis=0)[None, :] - (beta * XtY).sum(axis=1)
     return beta, rss
 
 
@@ -421,11 +428,7 @@ def _one_or_two_steps(zs, profile, z_steep, window, blurs, lower_grid, upper_gri
     sel = (zs >= z_steep + window[0]) & (zs <= z_steep + window[1])
     z, y = zs[sel], profile[sel]
     one_rss, one_blur, _ = _best_one_step(z, y, z_steep, blurs)
-    best = None
-    for b in blurs:
-        fit = _best_two_steps(z, y, lower_grid(b), upper_grid(b), b)
-        if fit is not None and (best is None or fit[0] < best[0]):
-            best = (*fit, float(b))
+    best = _best_two_steps(z, y, [lower_grid(b) for b in blurs], [upper_grid(b) for b in blurs], blurs)
     if best is None:
         return one_blur, None, -np.inf
     return one_blur, best[1:], _evidence(one_rss, best[0], len(z))
@@ -452,33 +455,49 @@ def _best_one_step(z, y, z_near, blurs):
     return float(rss[b, k]), float(blurs[b]), float(starts[k])
 
 
-def _best_two_steps(z, y, lower, upper, blur):
-    """Least squares of y = a + A1 Phi((z - l) / blur) + A2 Phi((z - h) / blur) over the grids of
-    l and h (h - l >= BAND_MIN_GAP_BLURS blurs: closer steps are one step of another shape). (rss, l, h, (a, A1, A2)) or None."""
-    if lower.size == 0 or upper.size == 0:
-        return None
-    # normal equations for every (l, h) pair, from sums over each step alone
-    low = ndtr((z[None, :] - lower[:, None]) / blur)
-    high = ndtr((z[None, :] - upper[:, None]) / blur)
-    gram = np.empty((len(lower), len(upper), 3, 3))
-    gram[..., 0, 0] = len(z)
-    gram[..., 0, 1] = gram[..., 1, 0] = low.sum(1)[:, None]
-    gram[..., 0, 2] = gram[..., 2, 0] = high.sum(1)[None, :]
-    gram[..., 1, 1] = (low * low).sum(1)[:, None]
-    gram[..., 2, 2] = (high * high).sum(1)[None, :]
-    gram[..., 1, 2] = gram[..., 2, 1] = low @ high.T
-    rhs = np.empty((len(lower), len(upper), 3))
-    rhs[..., 0] = y.sum()
-    rhs[..., 1] = (low @ y)[:, None]
-    rhs[..., 2] = (high @ y)[None, :]
-    separable = (upper[None, :] - lower[:, None]) >= BAND_MIN_GAP_BLURS * blur
+def _padded(grids: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """Grids of different lengths -> (B, longest) array, zero-padded, and the mask of real entries."""
+    longest = max(max(len(g) for g in grids), 1)
+    values = np.zeros((len(grids), longest))
+    real = np.zeros((len(grids), longest), bool)
+    for k, g in enumerate(grids):
+        values[k, : len(g)], real[k, : len(g)] = g, True
+    return values, real
+
+
+def _best_two_steps(z, y, lowers, uppers, blurs):
+    """Least squares of y = a + A1 Phi((z - l) / blur) + A2 Phi((z - h) / blur) over each blur's
+    grids of l and h (h - l >= BAND_MIN_GAP_BLURS blurs: closer steps are one step of another
+    shape), all blurs in one batch. (rss, l, h, (a, A1, A2), blur) or None."""
+    lower, lower_real = _padded(lowers)
+    upper, upper_real = _padded(uppers)
+    b = np.asarray(blurs, np.float64)[:, None, None]
+    low = ndtr((z[None, None, :] - lower[:, :, None]) / b)  # (B, L, N)
+    high = ndtr((z[None, None, :] - upper[:, :, None]) / b)  # (B, U, N)
+    # the intercept taken out by centring: per (blur, l, h) a 2 x 2 system in closed form,
+    # from sums over each step alone
+    n = len(z)
+    y_mean = float(y.mean())
+    yc = y - y_mean
+    low_sum, high_sum = low.sum(-1), high.sum(-1)
+    s_ll = ((low * low).sum(-1) - low_sum**2 / n)[:, :, None]
+    s_hh = ((high * high).sum(-1) - high_sum**2 / n)[:, None, :]
+    s_lh = low @ high.transpose(0, 2, 1) - low_sum[:, :, None] * high_sum[:, None, :] / n
+    s_ly = (low @ yc)[:, :, None]
+    s_hy = (high @ yc)[:, None, :]
+    det = s_ll * s_hh - s_lh * s_lh
+    separable = (upper[:, None, :] - lower[:, :, None] >= BAND_MIN_GAP_BLURS * b) & (det > 1e-9)
+    separable &= lower_real[:, :, None] & upper_real[:, None, :]
     if not separable.any():
         return None
-    gram[~separable] = np.eye(3)
-    beta = np.linalg.solve(gram + 1e-9 * np.eye(3), rhs[..., None])[..., 0]
-    rss = np.where(separable, float(y @ y) - (beta * rhs).sum(-1), np.inf)
-    i, j = np.unravel_index(int(np.argmin(rss)), rss.shape)
-    return float(rss[i, j]), float(lower[i]), float(upper[j]), beta[i, j]
+    det = np.where(separable, det, 1.0)
+    step_low = (s_hh * s_ly - s_lh * s_hy) / det
+    step_high = (s_ll * s_hy - s_lh * s_ly) / det
+    rss = np.where(separable, float(yc @ yc) - step_low * s_ly - step_high * s_hy, np.inf)
+    k, i, j = np.unravel_index(int(np.argmin(rss)), rss.shape)
+    a1, a2 = float(step_low[k, i, j]), float(step_high[k, i, j])
+    well = y_mean - (a1 * low_sum[k, i] + a2 * high_sum[k, j]) / n
+    return float(rss[k, i, j]), float(lower[k, i]), float(upper[k, j]), np.array([well, a1, a2]), float(blurs[k])
 
 
 def _step_edges(offsets, profiles, gap_mm, blur_mm, window_mm):
@@ -513,10 +532,15 @@ def _nearest_peaks(zs, d, expected, window_mm):
     return z, strength
 
 
+def _curve(coef: np.ndarray, dx: np.ndarray) -> np.ndarray:
+    """The fitted curve's height at offsets dx from the hub (coef in rising powers)."""
+    return np.polynomial.polynomial.polyval(dx, coef)
+
+
 def _fit_height(dx: np.ndarray, z: np.ndarray) -> tuple[float, float, np.ndarray, np.ndarray]:
-    """Robust quadratic z(dx) through the line edges; the value at dx = 0."""
+    """Robust polynomial z(dx) through the line edges; the value at dx = 0."""
     used = np.ones(len(dx), bool)
-    A = np.stack([np.ones_like(dx), dx, dx * dx], axis=1)
+    A = np.stack([dx**k for k in range(CURVE_DEGREE + 1)], axis=1)
     for _ in range(3):
         coef, *_ = np.linalg.lstsq(A[used], z[used], rcond=None)
         res = z - A @ coef
@@ -526,6 +550,6 @@ def _fit_height(dx: np.ndarray, z: np.ndarray) -> tuple[float, float, np.ndarray
             break
         used = new_used
     res = z[used] - A[used] @ coef
-    dof = max(int(used.sum()) - 3, 1)
+    dof = max(int(used.sum()) - CURVE_DEGREE - 1, 1)
     residual = float(np.sqrt(np.sum(res**2) / dof))
     return float(coef[0]), residual, used, coef

@@ -53,19 +53,23 @@ def fit_circle(points: np.ndarray, iterations: int = 5,
     radius = float(np.sqrt(sol[2] + centre @ centre))
     weights = np.ones(len(points))
     precision = np.ones(len(points)) if precision is None else precision
+    J = np.empty((3, len(points)))  # the residuals' Jacobian, transposed: -cos, -sin, -1
+    J[2] = -1.0
     for _ in range(iterations):
-        diff = points - centre
-        dist = np.linalg.norm(diff, axis=1)
+        dx, dy = x - centre[0], y - centre[1]
+        dist = np.sqrt(dx * dx + dy * dy)
         res = dist - radius
-        scale = 1.4826 * np.median(np.abs(res[weights > 0] - np.median(res[weights > 0]))) + 1e-4
+        kept = res[weights > 0]
+        scale = 1.4826 * np.median(np.abs(kept - np.median(kept))) + 1e-4
         c = 4.685 * max(scale, 0.02)
         weights = np.where(np.abs(res) < c, (1 - (res / c) ** 2) ** 2, 0.0)
-        J = np.column_stack([-diff[:, 0] / dist, -diff[:, 1] / dist, -np.ones_like(dist)])
-        Jw = J * (weights * precision)[:, None]
-        step = np.linalg.solve(Jw.T @ J + 1e-12 * np.eye(3), -Jw.T @ res)
+        np.divide(-dx, dist, out=J[0])
+        np.divide(-dy, dist, out=J[1])
+        Jw = J * (weights * precision)
+        step = np.linalg.solve(Jw @ J.T + 1e-12 * np.eye(3), -Jw @ res)
         centre = centre + step[:2]
         radius += step[2]
-        if np.max(np.abs(step)) < 1e-5:
+        if np.max(np.abs(step)) < 1e-4:  # mm: 1/2000 px, far below the edge noise
             break
     return centre, float(radius), weights
 
@@ -91,8 +95,14 @@ def _edge_candidates(d, valid, per_profile=3):
     d = np.where(valid, d, 0.0)
     is_peak = np.zeros_like(d, bool)
     is_peak[:, 1:-1] = (d[:, 1:-1] >= d[:, :-2]) & (d[:, 1:-1] > d[:, 2:]) & (d[:, 1:-1] > 0)
-    ranked = np.argsort(np.where(is_peak, -d, np.inf), axis=1)[:, :per_profile]
-    rows = np.arange(d.shape[0])[:, None]
+    # the best few by repeated argmax: a few passes over the rows beat sorting them
+    work = np.where(is_peak, d, -np.inf)
+    lines = np.arange(d.shape[0])
+    ranked = np.empty((d.shape[0], per_profile), np.intp)
+    for k in range(per_profile):
+        ranked[:, k] = np.argmax(work, axis=1)
+        work[lines, ranked[:, k]] = -np.inf
+    rows = lines[:, None]
     strength = np.where(is_peak[rows, ranked], d[rows, ranked], 0.0)
     return ranked, strength
 
@@ -122,8 +132,10 @@ def _ransac_circle(points, weights, r_range, tolerance, iterations=200):
     if not ok.any():
         return None
     ux, uy, rad = ux[ok], uy[ok], rad[ok]
-    dist = np.abs(np.hypot(points[None, usable, 0] - ux[:, None], points[None, usable, 1] - uy[:, None]) - rad[:, None])
-    support = ((dist < tolerance) * weights[None, usable]).sum(axis=1)
+    # |distance - radius| < tolerance, on squared distances (no square roots over the grid)
+    sq = (points[None, usable, 0] - ux[:, None]) ** 2 + (points[None, usable, 1] - uy[:, None]) ** 2
+    near = (sq > np.maximum(rad - tolerance, 0.0)[:, None] ** 2) & (sq < (rad + tolerance)[:, None] ** 2)
+    support = near.astype(np.float64) @ weights[usable]
     best = int(np.argmax(support))
     return np.array([ux[best], uy[best]]), float(rad[best]), float(support[best])
 
@@ -164,9 +176,10 @@ def _locate_circle(grey, camera, centre_xz, radius, rim_radius_mm):
     return centre, rad, polarity
 
 
-def _refine_circle(grey, camera, centre, radius, polarity, half_window, n_angles=N_ANGLES):
+def _refine_circle(grey, camera, centre, radius, polarity, half_window, n_angles=N_ANGLES, coarse=False):
     """Narrow search about a known circle: the strongest edge per angle, robust fit."""
-    profiles, valid, mm_per_px, angles, radii = _polar_profiles(grey, camera, centre, radius, half_window, n_angles)
+    profiles, valid, mm_per_px, angles, radii = _polar_profiles(grey, camera, centre, radius, half_window, n_angles,
+                                                                coarse=coarse)
     edges = strongest_edges(profiles, STEP_MM, 0.9 * mm_per_px, polarity, valid)
     r_edge = radii[0] + edges.position
     good = np.isfinite(r_edge) & valid.all(axis=1)
@@ -194,7 +207,8 @@ def _edge_blur_and_clipping(grey, camera, centre, radius, polarity) -> tuple[flo
     Wide enough to see a badly defocused or smeared edge, which the narrow fit windows clip.
     """
     step, smooth = 0.25, 0.25
-    profiles, valid, mm_per_px, _, radii = _polar_profiles(grey, camera, centre, radius, 12.0, n_angles=180, step=step)
+    profiles, valid, mm_per_px, _, radii = _polar_profiles(grey, camera, centre, radius, 12.0, n_angles=180, step=step,
+                                                           coarse=True)
     rows = valid.all(axis=1)
     if not rows.any():
         return float("inf"), 0.0
@@ -252,8 +266,8 @@ def fit_rim(grey: np.ndarray, camera: Camera, estimate: HubEstimate, rim_radius_
     centre, rad, polarity = found
     # two narrowing passes: the second re-centres the window on the refined circle and samples
     # every pixel or so of the edge (its noise sets the wheel plane's depth, hence the lip's height)
-    for half_window, n_angles in ((4.0, N_ANGLES // 2), (2.5, N_ANGLES)):
-        fit = _refine_circle(grey, camera, centre, rad, polarity, half_window, n_angles)
+    for half_window, n_angles, coarse in ((4.0, N_ANGLES // 2, True), (2.5, N_ANGLES, False)):
+        fit = _refine_circle(grey, camera, centre, rad, polarity, half_window, n_angles, coarse)
         if fit is None:
             raise Rejected("rim_edge_incomplete", "rim edge lost on refinement")
         centre, rad, inlier, pts, edges, mm_per_px = fit
@@ -287,7 +301,10 @@ def fit_rim(grey: np.ndarray, camera: Camera, estimate: HubEstimate, rim_radius_
     centre_world = C + scale * (centre_plane - C)
     plane_y = float(C[1] * (1.0 - scale))
     width_px = blur_px
-    contrast = float(np.nanmedian(edges.strength[inlier])) * float(np.nanmedian(edges.width[inlier])) * 2.5066
+    # a blurred step of height C has a peak slope C / (sqrt(2 pi) sigma), sigma the edge's blur
+    # combined with the derivative's own smoothing
+    smoothed_sigma_mm = mm_per_px * np.hypot(blur_px, 0.9)
+    contrast = float(np.nanmedian(edges.strength[inlier])) * smoothed_sigma_mm * np.sqrt(2.0 * np.pi)
     return RimCircle(
         centre_world=centre_world,
         plane_y_mm=plane_y,
