@@ -5,7 +5,7 @@ from datetime import datetime, timedelta
 import pytest
 from sqlalchemy import Column, DateTime, Integer, MetaData, Table, create_engine, insert, select
 
-from backend.api.spc import epoch_us
+from backend.spc_store import epoch_us
 
 STAMPS = [datetime(2026, 12, 16, 7, 59, 59, 999999), datetime(2026, 1, 1), datetime(2030, 6, 30, 23, 0, 0, 1),
           datetime(1999, 12, 31, 23, 59, 59, 500000)]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Iterator
+from datetime import datetime
 
 from fastapi import Depends, Request
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
@@ -11,6 +12,7 @@ from sqlalchemy.orm import Session
 
 from backend.db import utcnow
 from backend.errors import APIError
+from backend.inspections import parse_captured_at
 from backend.models import ApiKey, User
 from backend.principal import Principal
 from backend.security import token_sha256
@@ -26,6 +28,18 @@ def get_db(request: Request) -> Iterator[Session]:
 
 def get_settings(request: Request) -> Settings:
     return request.app.state.settings
+
+
+def time_query(text: str, name: str) -> datetime:
+    """An ISO 8601 time of a query parameter or body field `name`, as naive UTC (422 if not)."""
+    try:
+        return parse_captured_at(text)
+    except APIError as exc:
+        raise APIError(422, "invalid_field", exc.message.replace("captured_at", name), name) from None
+
+
+def time_window(from_: str | None, to: str | None) -> tuple[datetime | None, datetime | None]:
+    return (time_query(from_, "from") if from_ else None, time_query(to, "to") if to else None)
 
 
 def principal_for_token(db: Session, token: str) -> Principal | None:

@@ -15,9 +15,9 @@ from sqlalchemy import and_, func, or_, select
 from sqlalchemy.orm import Session, selectinload
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from backend.api.deps import allow, get_db
+from backend.api.deps import allow, get_db, time_query
 from backend.errors import APIError
-from backend.inspections import FilePart, create_inspection, mark_enqueued, parse_captured_at, parse_form
+from backend.inspections import FilePart, create_inspection, mark_enqueued, parse_form
 from backend.models import Event, Inspection, WheelResult
 from backend.principal import Principal
 from backend.results import event_json, inspection_json
@@ -162,17 +162,10 @@ def list_inspections(
         if value is not None:
             q = q.where(column == value)
     if from_:
-        q = q.where(Inspection.captured_at >= _time_param(from_, "from"))
+        q = q.where(Inspection.captured_at >= time_query(from_, "from"))
     if to:
-        q = q.where(Inspection.captured_at < _time_param(to, "to"))
+        q = q.where(Inspection.captured_at < time_query(to, "to"))
     return _page(db, q, limit, cursor)
-
-
-def _time_param(text: str, name: str) -> datetime:
-    try:
-        return parse_captured_at(text)
-    except APIError as exc:
-        raise APIError(422, "invalid_field", exc.message.replace("captured_at", name), name) from None
 
 
 @router.get("/vehicles/{vin}/inspections", summary="A vehicle's inspections, latest first")

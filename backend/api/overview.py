@@ -11,8 +11,7 @@ from fastapi import APIRouter, Depends, Query
 from sqlalchemy import func, select
 from sqlalchemy.orm import Session
 
-from backend.api.deps import allow, get_db
-from backend.api.spc import _selection, _window, epoch_us, individuals_capability, load_series
+from backend.api.deps import allow, get_db, time_window
 from backend.catalog import current_recipes
 from backend.db import utcnow
 from backend.errors import APIError
@@ -20,6 +19,7 @@ from backend.models import Inspection, WheelResult
 from backend.principal import Principal
 from backend.results import iso
 from backend.security import READ
+from backend.spc_store import epoch_us, individuals_capability, load_series, series_selection
 from workers.vision.config import POSITIONS
 
 router = APIRouter(prefix="/api/v1", tags=["spc"])
@@ -34,7 +34,7 @@ def _cell(db: Session, model: str, position: str, station: str | None, from_, to
     if station:
         q = q.join(Inspection, Inspection.id == WheelResult.inspection_id)
     counts = {(status, verdict): n for status, verdict, n in
-              db.execute(_selection(q, station, from_, to).order_by(None).group_by(WheelResult.status,
+              db.execute(series_selection(q, station, from_, to).order_by(None).group_by(WheelResult.status,
                                                                                   WheelResult.verdict))}
     ok, nok = counts.get(("ok", "OK"), 0), counts.get(("ok", "NOK"), 0)
     rejected = sum(n for (status, _), n in counts.items() if status != "ok")
@@ -104,7 +104,7 @@ def overview(_: Annotated[Principal, Depends(allow(READ))], db: Annotated[Sessio
     (measured in the window; the frozen baseline's limits where there is one), so a cell's Cpk
     equals the SPC page's. NOK rate = NOK wheels / measured wheels; rejected wheels are counted
     apart. Hours are UTC clock hours of capture; `cars` of an hour is its JPH."""
-    start, end = _window(from_, to)
+    start, end = time_window(from_, to)
     end = end or utcnow()
     start = start or end - timedelta(hours=24)
     if start >= end:

@@ -3,20 +3,16 @@ baselines, a type-1 gauge study over repeated cars, and CSV / AQDEF exports."""
 
 from __future__ import annotations
 
-from datetime import UTC, datetime
 from typing import Annotated
 
 import numpy as np
 import orjson
 from fastapi import APIRouter, Depends, Query, Response
 from pydantic import BaseModel, Field
-from sqlalchemy import BigInteger, select
-from sqlalchemy.ext.compiler import compiles
+from sqlalchemy import select
 from sqlalchemy.orm import Session
-from sqlalchemy.sql.functions import FunctionElement
 
-from backend.api.deps import allow, get_db
-from backend.api.inspections import _time_param
+from backend.api.deps import allow, get_db, time_window
 from backend.audit import audit
 from backend.errors import APIError
 from backend.exports import ExportRow, to_csv, to_dfq
@@ -29,6 +25,7 @@ from backend.spc import (ChartLimits, Subgroups, capability, cusum_chart, estima
                          xbar_s_chart)
 from backend.spc.rules import RULE_NAMES
 from backend.spc.serialize import chart_json
+from backend.spc_store import Series, active_baseline, limits_in_force, load_series, series_selection
 from workers.vision.config import POSITIONS
 
 router = APIRouter(prefix="/api/v1", tags=["spc"])
@@ -38,98 +35,17 @@ SubgroupParam = Annotated[str | None, Query(pattern="^([2-9]|[1-9][0-9]+|hour|sh
                                             description="N consecutive cars, or per hour / shift of measuring")]
 
 
-class Series:
-    """The stored heights of one series, oldest first, as arrays; times in ms since 1970 UTC."""
-
-    def __init__(self, epoch_ms: np.ndarray, values: np.ndarray, shift: list | None, nominal, tolerance):
-        self.epoch_ms, self.values, self.shift = epoch_ms, values, shift
-        self.nominal, self.tolerance = nominal, tolerance
-
-    def group_keys(self, subgroup: str) -> tuple[np.ndarray, dict]:
-        """Per value an integer group key (hour, or day and shift of measuring) and each key's label."""
-        if subgroup == "hour":
-            keys = self.epoch_ms // 3_600_000
-            return keys, {int(k): f"{_utc(k * 3600):%Y-%m-%dT%H}" for k in np.unique(keys)}
-        names, shift_index = np.unique(np.array([s or "-" for s in self.shift]), return_inverse=True)
-        keys = (self.epoch_ms // 86_400_000) * len(names) + shift_index
-        return keys, {int(k): f"{_utc((k // len(names)) * 86400):%Y-%m-%d} {names[k % len(names)]}"
-                      for k in np.unique(keys)}
-
-
-def _utc(seconds) -> datetime:
-    return datetime.fromtimestamp(int(seconds), tz=UTC)
-
-
-class epoch_us(FunctionElement):
-    """Microseconds since 1970 of a naive-UTC DateTime column, computed by the database: 10^5
-    datetimes parsed into Python objects cost more than the whole chart."""
-
-    type = BigInteger()
-    inherit_cache = True
-
-
-@compiles(epoch_us, "postgresql")
-def _epoch_us_postgresql(element, compiler, **kw):
-    # date_part is double precision (exact to the microsecond at these magnitudes); EXTRACT is numeric, slower
-    return f"CAST(date_part('epoch', {compiler.process(element.clauses, **kw)}) * 1000000 AS BIGINT)"
-
-
-@compiles(epoch_us, "sqlite")
-def _epoch_us_sqlite(element, compiler, **kw):
-    # SQLAlchemy stores 'YYYY-MM-DD HH:MM:SS.ffffff' on SQLite: whole seconds, then the digits after the dot
-    col = compiler.process(element.clauses, **kw)
-    # (strftime would round the fraction into the seconds)
-    seconds = f"CAST(strftime('%s', substr({col}, 1, 19)) AS INTEGER)"
-    return f"({seconds} * 1000000 + CAST(substr({col}, 21, 6) AS INTEGER))"
+def _check_chart(chart: str, subgroup: str | None) -> None:
+    if chart == "imr" and subgroup:
+        raise APIError(422, "invalid_field", "an individuals chart takes no subgroup", "subgroup")
+    if chart in ("xbar-r", "xbar-s") and not subgroup:
+        raise APIError(422, "invalid_field", f"a {chart} chart needs a subgroup (N, hour or shift)", "subgroup")
 
 
 def _check_series(model: str, position: str) -> None:
     if position not in POSITIONS:
         raise APIError(404, "unknown_position", f"no wheel position '{position}' (one of {', '.join(POSITIONS)})",
                        "position")
-
-
-def load_series(db: Session, model: str, position: str, station: str | None, from_: datetime | None,
-                to: datetime | None, with_shift: bool = False) -> Series:
-    # one range scan of the (model, position, measured_at) index; the inspection is joined only
-    # for a station filter or shift groups
-    columns = [epoch_us(WheelResult.measured_at), WheelResult.arch_height_mm]
-    if with_shift:
-        columns.append(Inspection.shift)
-    q = select(*columns).where(WheelResult.model_code == model, WheelResult.position == position,
-                               WheelResult.status == "ok")
-    if station or with_shift:
-        q = q.join(Inspection, Inspection.id == WheelResult.inspection_id)
-    # the driver's own tuples: SQLAlchemy's Row objects cost three times the query for 10^5 rows
-    rows = db.connection().execute(_selection(q, station, from_, to)).cursor.fetchall()
-    if not rows:
-        return Series(np.zeros(0, np.int64), np.zeros(0), [], None, None)
-    if with_shift:
-        columns = list(zip(*rows))
-        numeric, shift = np.array(columns[:2], dtype=np.float64).T, list(columns[2])
-    else:
-        numeric, shift = np.array(rows, dtype=np.float64), None  # microseconds stay exact below 2^53
-    spec = db.execute(_selection(select(WheelResult.nominal_mm, WheelResult.tolerance_mm).where(
-        WheelResult.model_code == model, WheelResult.position == position, WheelResult.status == "ok"),
-        None, from_, to, newest_first=True).limit(1)).one()  # the latest recipe's, as the chart is read now
-    return Series(numeric[:, 0].astype(np.int64) // 1000, numeric[:, 1], shift, spec[0], spec[1])
-
-
-def _selection(q, station: str | None, from_: datetime | None, to: datetime | None, newest_first: bool = False):
-    """A series' station and time window, oldest first."""
-    if station:
-        q = q.where(Inspection.station_id == station)
-    if from_:
-        q = q.where(WheelResult.measured_at >= from_)
-    if to:
-        q = q.where(WheelResult.measured_at < to)
-    if newest_first:
-        return q.order_by(WheelResult.measured_at.desc(), WheelResult.id.desc())
-    return q.order_by(WheelResult.measured_at, WheelResult.id)
-
-
-def _window(from_: str | None, to: str | None) -> tuple[datetime | None, datetime | None]:
-    return (_time_param(from_, "from") if from_ else None, _time_param(to, "to") if to else None)
 
 
 def _groups(series: Series, subgroup: str) -> Subgroups:
@@ -147,21 +63,10 @@ def _base_chart(chart: str, subgroup: str | None) -> str:
     return chart
 
 
-def _active_baseline(db: Session, model: str, position: str, station: str | None, chart: str,
-                     subgroup: str | None) -> SpcBaseline | None:
-    q = select(SpcBaseline).where(SpcBaseline.model_code == model, SpcBaseline.position == position,
-                                  SpcBaseline.chart == chart)
-    q = q.where(SpcBaseline.station_id == station if station else SpcBaseline.station_id.is_(None))
-    q = q.where(SpcBaseline.subgroup == subgroup if subgroup else SpcBaseline.subgroup.is_(None))
-    return db.scalars(q.order_by(SpcBaseline.created_at.desc(), SpcBaseline.id.desc()).limit(1)).first()
-
-
 def _estimate(series: Series, chart: str, subgroup: str | None) -> tuple[ChartLimits, Subgroups | None]:
     try:
         if chart == "imr":
             return estimate_imr(series.values), None
-        if not subgroup:
-            raise ValueError(f"a {chart} chart needs a subgroup (N, hour or shift)")
         groups = _groups(series, subgroup)
         return (estimate_xbar_r if chart == "xbar-r" else estimate_xbar_s)(groups), groups
     except ValueError as exc:
@@ -172,21 +77,6 @@ def _require_variation(limits: ChartLimits, n: int) -> None:
     if not limits.sigma > 0:
         raise APIError(422, "no_variation", f"the {n} heights of this selection do not vary: no control limits or "
                        "capability to state")
-
-
-def _limits_in_force(frozen: SpcBaseline | None, estimated: ChartLimits) -> ChartLimits:
-    return ChartLimits(frozen.center, frozen.sigma, frozen.dispersion_center, frozen.points) if frozen else estimated
-
-
-def individuals_capability(db: Session, model: str, position: str, station: str | None, series: Series) -> dict:
-    """Capability of a series as its I-MR chart on the SPC page states it (frozen limits when there
-    are); None when the heights do not vary (the SPC page answers no_variation)."""
-    frozen = _active_baseline(db, model, position, station, "imr", None)
-    limits = _limits_in_force(frozen, estimate_imr(series.values))
-    if not limits.sigma > 0:
-        return None
-    return capability(series.values, series.nominal - series.tolerance, series.nominal + series.tolerance,
-                      limits.sigma, center=limits.center if frozen else None)
 
 
 def baseline_json(b: SpcBaseline | None) -> dict:
@@ -214,17 +104,14 @@ def spc_chart(
     frozen baseline of this series when there is one, else from the data shown (phase I).
     Times are milliseconds since 1970-01-01 UTC."""
     _check_series(model, position)
-    if chart == "imr" and subgroup:
-        raise APIError(422, "invalid_field", "an individuals chart takes no subgroup", "subgroup")
-    if chart in ("xbar-r", "xbar-s") and not subgroup:
-        raise APIError(422, "invalid_field", f"a {chart} chart needs a subgroup (N, hour or shift)", "subgroup")
-    series = load_series(db, model, position, station, *_window(from_, to), with_shift=subgroup == "shift")
+    _check_chart(chart, subgroup)
+    series = load_series(db, model, position, station, *time_window(from_, to), with_shift=subgroup == "shift")
     if len(series.values) < 2:
         raise APIError(404, "no_data", f"fewer than 2 stored heights for {model}/{position} in this selection")
     base = _base_chart(chart, subgroup)
-    frozen = _active_baseline(db, model, position, station, base, subgroup)
+    frozen = active_baseline(db, model, position, station, base, subgroup)
     estimated, groups = _estimate(series, base, subgroup)
-    limits = _limits_in_force(frozen, estimated)
+    limits = limits_in_force(frozen, estimated)
     _require_variation(limits, len(series.values))
     times = series.epoch_ms
     if groups is None:
@@ -276,9 +163,8 @@ def freeze_baseline(model: str, position: str, body: BaselineIn,
                     principal: Annotated[Principal, Depends(allow(CONFIGURE))],
                     db: Annotated[Session, Depends(get_db)]):
     _check_series(model, position)
-    if body.chart == "imr" and body.subgroup:
-        raise APIError(422, "invalid_field", "an individuals chart takes no subgroup", "subgroup")
-    window = _window(body.from_, body.to)
+    _check_chart(body.chart, body.subgroup)
+    window = time_window(body.from_, body.to)
     series = load_series(db, model, position, body.station, *window, with_shift=body.subgroup == "shift")
     if len(series.values) < 2:
         raise APIError(422, "not_enough_data", f"fewer than 2 stored heights for {model}/{position} in the window")
@@ -346,7 +232,7 @@ def gage_rr(model: str, position: str, _: Annotated[Principal, Depends(allow(REA
                 appraiser.is_not(None)))
     cells: dict[tuple[str, str], list[float]] = {}
     tolerance = None
-    for vin, who, height, tol in db.execute(_selection(q, None, *_window(from_, to))):
+    for vin, who, height, tol in db.execute(series_selection(q, None, *time_window(from_, to))):
         cells.setdefault((vin, who), []).append(height)
         tolerance = tol
     appraisers = sorted({who for _, who in cells})
@@ -373,7 +259,7 @@ def _export_rows(db: Session, model: str, position: str, station: str | None, fr
          .where(WheelResult.model_code == model, WheelResult.position == position, WheelResult.status == "ok"))
     return [ExportRow(w.measured_at, vin, st, op, sh, model, position, w.arch_height_mm, w.nominal_mm,
                       w.tolerance_mm, w.deviation_mm, w.verdict)
-            for w, vin, st, op, sh in db.execute(_selection(q, station, *_window(from_, to)))]
+            for w, vin, st, op, sh in db.execute(series_selection(q, station, *time_window(from_, to)))]
 
 
 @router.get("/export/{model}/{position}.csv", summary="Stored heights of a model/position as CSV",

@@ -1,0 +1,124 @@
+"""SPC's stored side: the height series of a model x wheel position (x station) as arrays, the
+frozen baseline in force, and the I-MR capability the SPC page states. Read by the SPC routes and
+the management overview."""
+
+from __future__ import annotations
+
+from datetime import UTC, datetime
+
+import numpy as np
+from sqlalchemy import BigInteger, select
+from sqlalchemy.ext.compiler import compiles
+from sqlalchemy.orm import Session
+from sqlalchemy.sql.functions import FunctionElement
+
+from backend.models import Inspection, SpcBaseline, WheelResult
+from backend.spc import ChartLimits, capability, estimate_imr
+
+
+class Series:
+    """The stored heights of one series, oldest first, as arrays; times in ms since 1970 UTC."""
+
+    def __init__(self, epoch_ms: np.ndarray, values: np.ndarray, shift: list | None, nominal, tolerance):
+        self.epoch_ms, self.values, self.shift = epoch_ms, values, shift
+        self.nominal, self.tolerance = nominal, tolerance
+
+    def group_keys(self, subgroup: str) -> tuple[np.ndarray, dict]:
+        """Per value an integer group key (hour, or day and shift of measuring) and each key's label."""
+        if subgroup == "hour":
+            keys = self.epoch_ms // 3_600_000
+            return keys, {int(k): f"{_utc(k * 3600):%Y-%m-%dT%H}" for k in np.unique(keys)}
+        names, shift_index = np.unique(np.array([s or "-" for s in self.shift]), return_inverse=True)
+        keys = (self.epoch_ms // 86_400_000) * len(names) + shift_index
+        return keys, {int(k): f"{_utc((k // len(names)) * 86400):%Y-%m-%d} {names[k % len(names)]}"
+                      for k in np.unique(keys)}
+
+
+def _utc(seconds) -> datetime:
+    return datetime.fromtimestamp(int(seconds), tz=UTC)
+
+
+class epoch_us(FunctionElement):
+    """Microseconds since 1970 of a naive-UTC DateTime column, computed by the database: 10^5
+    datetimes parsed into Python objects cost more than the whole chart."""
+
+    type = BigInteger()
+    inherit_cache = True
+
+
+@compiles(epoch_us, "postgresql")
+def _epoch_us_postgresql(element, compiler, **kw):
+    # date_part is double precision (exact to the microsecond at these magnitudes); EXTRACT is numeric, slower
+    return f"CAST(date_part('epoch', {compiler.process(element.clauses, **kw)}) * 1000000 AS BIGINT)"
+
+
+@compiles(epoch_us, "sqlite")
+def _epoch_us_sqlite(element, compiler, **kw):
+    # SQLAlchemy stores 'YYYY-MM-DD HH:MM:SS.ffffff' on SQLite: whole seconds, then the digits after the dot
+    col = compiler.process(element.clauses, **kw)
+    # (strftime would round the fraction into the seconds)
+    seconds = f"CAST(strftime('%s', substr({col}, 1, 19)) AS INTEGER)"
+    return f"({seconds} * 1000000 + CAST(substr({col}, 21, 6) AS INTEGER))"
+
+
+def load_series(db: Session, model: str, position: str, station: str | None, from_: datetime | None,
+                to: datetime | None, with_shift: bool = False) -> Series:
+    # one range scan of the (model, position, measured_at) index; the inspection is joined only
+    # for a station filter or shift groups
+    columns = [epoch_us(WheelResult.measured_at), WheelResult.arch_height_mm]
+    if with_shift:
+        columns.append(Inspection.shift)
+    q = select(*columns).where(WheelResult.model_code == model, WheelResult.position == position,
+                               WheelResult.status == "ok")
+    if station or with_shift:
+        q = q.join(Inspection, Inspection.id == WheelResult.inspection_id)
+    # the driver's own tuples: SQLAlchemy's Row objects cost three times the query for 10^5 rows
+    rows = db.connection().execute(series_selection(q, station, from_, to)).cursor.fetchall()
+    if not rows:
+        return Series(np.zeros(0, np.int64), np.zeros(0), [], None, None)
+    if with_shift:
+        columns = list(zip(*rows))
+        numeric, shift = np.array(columns[:2], dtype=np.float64).T, list(columns[2])
+    else:
+        numeric, shift = np.array(rows, dtype=np.float64), None  # microseconds stay exact below 2^53
+    spec = db.execute(series_selection(select(WheelResult.nominal_mm, WheelResult.tolerance_mm).where(
+        WheelResult.model_code == model, WheelResult.position == position, WheelResult.status == "ok"),
+        None, from_, to, newest_first=True).limit(1)).one()  # the latest recipe's, as the chart is read now
+    return Series(numeric[:, 0].astype(np.int64) // 1000, numeric[:, 1], shift, spec[0], spec[1])
+
+
+def series_selection(q, station: str | None, from_: datetime | None, to: datetime | None, newest_first: bool = False):
+    """A series' station and time window, oldest first."""
+    if station:
+        q = q.where(Inspection.station_id == station)
+    if from_:
+        q = q.where(WheelResult.measured_at >= from_)
+    if to:
+        q = q.where(WheelResult.measured_at < to)
+    if newest_first:
+        return q.order_by(WheelResult.measured_at.desc(), WheelResult.id.desc())
+    return q.order_by(WheelResult.measured_at, WheelResult.id)
+
+
+def active_baseline(db: Session, model: str, position: str, station: str | None, chart: str,
+                     subgroup: str | None) -> SpcBaseline | None:
+    q = select(SpcBaseline).where(SpcBaseline.model_code == model, SpcBaseline.position == position,
+                                  SpcBaseline.chart == chart)
+    q = q.where(SpcBaseline.station_id == station if station else SpcBaseline.station_id.is_(None))
+    q = q.where(SpcBaseline.subgroup == subgroup if subgroup else SpcBaseline.subgroup.is_(None))
+    return db.scalars(q.order_by(SpcBaseline.created_at.desc(), SpcBaseline.id.desc()).limit(1)).first()
+
+
+def limits_in_force(frozen: SpcBaseline | None, estimated: ChartLimits) -> ChartLimits:
+    return ChartLimits(frozen.center, frozen.sigma, frozen.dispersion_center, frozen.points) if frozen else estimated
+
+
+def individuals_capability(db: Session, model: str, position: str, station: str | None, series: Series) -> dict:
+    """Capability of a series as its I-MR chart on the SPC page states it (frozen limits when there
+    are); None when the heights do not vary (the SPC page answers no_variation)."""
+    frozen = active_baseline(db, model, position, station, "imr", None)
+    limits = limits_in_force(frozen, estimate_imr(series.values))
+    if not limits.sigma > 0:
+        return None
+    return capability(series.values, series.nominal - series.tolerance, series.nominal + series.tolerance,
+                      limits.sigma, center=limits.center if frozen else None)
