@@ -10,6 +10,7 @@ from typing import Annotated
 
 import typer
 
+from wheelarch.choices import Localiser, Method
 from wheelarch.console import fail
 
 app = typer.Typer(no_args_is_help=True)
@@ -20,16 +21,6 @@ class Scenario(str, Enum):
     lab = "lab"
     extreme = "extreme"
     moving = "moving"
-
-
-class Method(str, Enum):
-    default = "default"
-    paper = "paper"
-
-
-class Localiser(str, Enum):
-    detector = "detector"
-    classical = "classical"
 
 
 def _single_thread() -> None:

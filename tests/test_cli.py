@@ -105,3 +105,12 @@ def test_console_script_runs():
     exe = Path(sys.executable).with_name("wheelarch")
     res = subprocess.run([str(exe), "measure", "--help"], capture_output=True, text=True, timeout=60)
     assert res.returncode == 0 and "--vehicle-model" in res.stdout
+
+
+def test_the_commands_offer_every_method_and_localiser_the_code_has():
+    from wheelarch.choices import Localiser, Method
+    from workers.localisers import LOCALISERS
+    from workers.vision.methods import METHODS
+
+    assert [m.value for m in Method] == list(METHODS)
+    assert [loc.value for loc in Localiser] == list(LOCALISERS)

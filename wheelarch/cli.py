@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import json
 import sys
-from enum import Enum
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
+from wheelarch.choices import Method
 from wheelarch.console import fail
 
 app = typer.Typer(
@@ -19,11 +19,6 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
     add_completion=False,
 )
-
-
-class Method(str, Enum):
-    default = "default"
-    paper = "paper"
 
 
 @app.command()
