@@ -2,6 +2,9 @@
 
 const KEY = "wheelarch.session";
 
+// The wheel positions of interfaces.md, in the order the API lists them.
+export const POSITIONS = ["FL", "FR", "RL", "RR"];
+
 export const session = {
   get() {
     try { return JSON.parse(sessionStorage.getItem(KEY)); } catch { return null; }

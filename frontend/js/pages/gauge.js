@@ -1,12 +1,10 @@
 // Gauge study report: type-1 (Cg/Cgk of one car measured repeatedly against its reference height)
 // and crossed Gage R&R over cars measured at several stations or by several operators.
-import { api } from "../api.js";
+import { api, POSITIONS } from "../api.js";
 import { setParams } from "../app.js";
 import { COLORS, draw } from "../charts.js";
 import { clear, errorBox, field, h, select } from "../dom.js";
 import { int, num } from "../format.js";
-
-const POSITIONS = ["FL", "FR", "RL", "RR"].map((p) => [p, p]);
 
 function passBadge(passed, text) {
   return h("span", { class: `badge ${passed ? "OK" : "NOK"}` }, text);
@@ -72,7 +70,7 @@ export async function render(root, { params }) {
   const one = h("div");
   const rr = h("div", { style: "margin-top:16px" });
   const formOne = h("form", { class: "filters panel" },
-    field("model", select("model", known, p.model)), field("position", select("position", POSITIONS, p.position)),
+    field("model", select("model", known, p.model)), field("position", select("position", POSITIONS.map((x) => [x, x]), p.position)),
     field("VIN of the reference car", h("input", { name: "vin", value: p.vin, required: true, size: 20 })),
     field("reference height mm", h("input", { name: "reference", type: "number", step: "any", value: p.reference, required: true })),
     h("button", { class: "primary", type: "submit" }, "Type-1 study"));

@@ -1,10 +1,8 @@
 // Inspections: search by VIN / model / station / date / verdict; one inspection with its four frames.
-import { api, imageUrl, loadImage } from "../api.js";
+import { api, imageUrl, loadImage, POSITIONS } from "../api.js";
 import { setParams } from "../app.js";
 import { clear, errorBox, field, h, select, zoom } from "../dom.js";
 import { fromLocalInput, localInput, num, verdictBadge, when } from "../format.js";
-
-const POSITIONS = ["FL", "FR", "RL", "RR"];
 
 async function listPage(root, params) {
   const [models, stations] = await Promise.all([api("/vehicle-models"), api("/stations")]);

@@ -1,10 +1,9 @@
 // Recipes (vehicle models) for engineers: the current version, its history, and an edit that
 // PUTs a new version. Viewers see the same page without the edit controls (the API refuses them too).
-import { api } from "../api.js";
+import { api, POSITIONS } from "../api.js";
 import { clear, errorBox, h } from "../dom.js";
 import { num, when } from "../format.js";
 
-const POSITIONS = ["FL", "FR", "RL", "RR"];
 const FIELDS = [["name", "name", "text"], ["body", "body", "text"], ["rim_diameter_mm", "rim Ø mm", "number"],
   ["lip_offset_mm", "lip offset mm", "number"], ["tolerance_mm", "tolerance ± mm", "number"]];
 
@@ -36,7 +35,7 @@ export async function render(root, { arg, params, me }) {
   const models = await api("/vehicle-models");
   const code = params.code || arg || models.items[0]?.code;
   const detail = h("div", { class: "stack grow" });
-  const list = h("table", { id: "recipe-list" }, h("thead", {}, h("tr", {}, ["code", "name", "v", "FL", "FR", "RL", "RR", "±"].map((t) => h("th", {}, t)))),
+  const list = h("table", { id: "recipe-list" }, h("thead", {}, h("tr", {}, ["code", "name", "v", ...POSITIONS, "±"].map((t) => h("th", {}, t)))),
     h("tbody", {}, models.items.map((m) => h("tr", { class: "click", onclick: () => { location.hash = `#/recipes?code=${encodeURIComponent(m.code)}`; } },
       h("td", {}, h("b", {}, m.code)), h("td", {}, m.name), h("td", {}, `v${m.version}`),
       POSITIONS.map((p) => h("td", { class: "r" }, num(m.nominal_mm[p], 1))), h("td", { class: "r" }, num(m.tolerance_mm, 2))))));
@@ -48,7 +47,7 @@ export async function render(root, { arg, params, me }) {
     clear(detail,
       h("div", { class: "panel" }, h("h2", {}, `${recipe.code} · ${recipe.name} — version ${recipe.version}`),
         editor(recipe, me, () => render(root, { arg, params: { code: c }, me }))),
-      h("div", { class: "panel" }, h("h2", {}, "Versions"), h("table", {}, h("thead", {}, h("tr", {}, ["v", "created", "by", "FL", "FR", "RL", "RR", "±", "rim Ø"].map((t) => h("th", {}, t)))),
+      h("div", { class: "panel" }, h("h2", {}, "Versions"), h("table", {}, h("thead", {}, h("tr", {}, ["v", "created", "by", ...POSITIONS, "±", "rim Ø"].map((t) => h("th", {}, t)))),
         h("tbody", {}, versions.items.slice().reverse().map((v) => h("tr", {}, h("td", {}, `v${v.version}${v.retired ? " (retired)" : ""}`),
           h("td", {}, when(v.created_at)), h("td", {}, v.created_by), POSITIONS.map((p) => h("td", { class: "r" }, num(v.nominal_mm[p], 2))),
           h("td", { class: "r" }, num(v.tolerance_mm, 2)), h("td", { class: "r" }, num(v.rim_diameter_mm, 1))))))));

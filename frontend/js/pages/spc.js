@@ -1,7 +1,7 @@
 // SPC of one vehicle model x wheel position: control chart with the Nelson rules that fire, the
 // dispersion chart, histogram with spec limits and the fitted normal, capability, baseline, exports.
 // Every figure is the API's (GET /spc/{model}/{position}); this page only draws and formats.
-import { api, download } from "../api.js";
+import { api, download, POSITIONS } from "../api.js";
 import { setParams } from "../app.js";
 import { COLORS, draw } from "../charts.js";
 import { clear, errorBox, field, h, select } from "../dom.js";
@@ -153,7 +153,7 @@ export async function render(root, { params, me }) {
   if (p.model && !known.some(([c]) => c === p.model)) known.push([p.model, p.model]);
   const form = h("form", { class: "filters panel", id: "spc-form" },
     field("model", select("model", known, p.model)),
-    field("position", select("position", ["FL", "FR", "RL", "RR"].map((x) => [x, x]), p.position)),
+    field("position", select("position", POSITIONS.map((x) => [x, x]), p.position)),
     field("chart", select("chart", CHARTS, p.chart)),
     field("subgroup", select("subgroup", [["", "none (individuals)"], ["5", "5 cars"], ["10", "10 cars"], ["hour", "per hour"], ["shift", "per shift"]], p.subgroup)),
     field("EWMA λ", h("input", { name: "lam", type: "number", step: "0.05", min: "0.05", max: "1", value: p.lam, placeholder: "0.2", size: 5 })),

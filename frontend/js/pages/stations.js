@@ -1,10 +1,9 @@
 // Stations and their camera calibrations: current version per camera, history, and for engineers an
 // edit of a camera's calibration document that PUTs a new version.
-import { api } from "../api.js";
+import { api, POSITIONS } from "../api.js";
 import { clear, errorBox, h } from "../dom.js";
 import { num, when } from "../format.js";
 
-const POSITIONS = ["FL", "FR", "RL", "RR"];
 const META = ["calibration_version", "created_at", "created_by"];
 
 function cameraDoc(cam) {
