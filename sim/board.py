@@ -9,17 +9,15 @@ renderer's N-rooks sub-pixel samples, and the radiance goes through the twin's s
 
 from __future__ import annotations
 
-import hashlib
 import json
 import math
-import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
 import cv2
 import numpy as np
 
-from sim.dataset import DONE_MARKER, SIM_VERSION, cache_root
+from sim.dataset import DONE_MARKER, SIM_VERSION, cache_folder, cache_key
 from sim.render import aa_sample_offsets, encode_image, ray_map, sensor_readout, subpixel_rays
 from workers.vision.calibration import BoardSpec, board_pose_to_dict
 from workers.vision.config import Station
@@ -235,11 +233,9 @@ def cached_board_views(station: Station, position: str, board: BoardSpec, distan
     doc = {"version": SIM_VERSION, "kind": "boards", "camera": station.to_dict()["cameras"][position],
            "position": position, "board": board.to_dict(), "distance_mm": distance_mm, "seed": seed,
            "look": BoardLook().__dict__}
-    out_dir = cache_root() / f"boards-{hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()[:16]}"
-    if (out_dir / DONE_MARKER).exists():
+    out_dir, complete = cache_folder(f"boards-{cache_key(doc)}")
+    if complete:
         return out_dir
-    if out_dir.exists():
-        shutil.rmtree(out_dir)  # an interrupted render
     write_board_views(out_dir, Station(station.station_id, {position: station.cameras[position]}), position, board,
                       distance_mm, seed)
     (out_dir / DONE_MARKER).write_text("ok\n")

@@ -9,8 +9,6 @@ settings render the frame again through sim.render.render_exposed, cached per se
 
 from __future__ import annotations
 
-import hashlib
-import json
 from dataclasses import asdict, dataclass
 from functools import cached_property
 from pathlib import Path
@@ -19,7 +17,7 @@ import cv2
 import numpy as np
 
 from sim.catalog import MODELS, default_station
-from sim.dataset import SIM_VERSION, cache_root, frame_seeds, read_truth, render_set
+from sim.dataset import SIM_VERSION, cache_key, cache_root, frame_seeds, read_truth, render_set
 from sim.render import EXPOSURE_MS, encode_image, render_exposed
 from sim.scene import sample_car
 from wheelarch.files import decode_image
@@ -117,8 +115,7 @@ class TwinCamera:
         """The cache folder of this camera's setting (fixed for the camera's life)."""
         doc = {"version": SIM_VERSION, "seed": self.seed, "oot": self.oot, "settings": asdict(self.settings),
                "station": self.station.to_dict(), "models": {c: m.to_dict() for c, m in sorted(MODELS.items())}}
-        key = hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()[:16]
-        folder = cache_root() / f"camera-{key}"
+        folder = cache_root() / f"camera-{cache_key(doc)}"
         folder.mkdir(parents=True, exist_ok=True)
         return folder
 

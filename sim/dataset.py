@@ -33,6 +33,22 @@ def cache_root() -> Path:
     return Path(env) if env else Path(__file__).resolve().parents[1] / ".cache" / "sim"
 
 
+def cache_key(doc: dict) -> str:
+    """A cache folder's name part: 16 hex digits of every parameter (canonical JSON, SIM_VERSION among them)."""
+    return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def cache_folder(name: str) -> tuple[Path, bool]:
+    """cache_root()/name and whether it holds a finished render; an unfinished one (an interrupted
+    render) is removed, to start afresh."""
+    folder = cache_root() / name
+    if (folder / DONE_MARKER).exists():
+        return folder, True
+    if folder.exists():
+        shutil.rmtree(folder)
+    return folder, False
+
+
 def frame_seeds(seed: int, scenario: str, camera: str, model_code: str, index: int) -> tuple[int, int]:
     """(car seed, noise seed): independent streams, stable under any ordering or parallelism."""
     key = zlib.crc32(f"{scenario}|{camera}|{model_code}".encode())
@@ -83,7 +99,7 @@ def _parameter_hash(scenario, count, seed, station: Station, cameras, models, im
         "image_format": image_format,
         "out_of_tolerance_fraction": oot,
     }
-    return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()[:16]
+    return cache_key(doc)
 
 
 def render_set(scenario: str, count: int, seed: int = 0, station: Station | None = None,
@@ -143,11 +159,9 @@ def open_set(name: str, out_dir: Path | None, station: Station, models: list[Veh
     complete); an unfinished cache folder (an interrupted render) starts afresh. Writes the set's
     station and recipe files."""
     if out_dir is None:
-        out_dir = cache_root() / name
-        if (out_dir / DONE_MARKER).exists():
+        out_dir, complete = cache_folder(name)
+        if complete:
             return out_dir, True
-        if out_dir.exists():
-            shutil.rmtree(out_dir)  # an interrupted render
     out_dir = Path(out_dir)
     (out_dir / "images").mkdir(parents=True, exist_ok=True)
     (out_dir / DONE_MARKER).unlink(missing_ok=True)

@@ -14,15 +14,13 @@ without an output folder the series is cached under .cache/sim/ by its parameter
 from __future__ import annotations
 
 import csv
-import hashlib
-import json
 from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
 from sim.catalog import MODELS, default_station
-from sim.dataset import DONE_MARKER, SIM_VERSION, frame_seeds, open_set, run_jobs
+from sim.dataset import DONE_MARKER, SIM_VERSION, cache_key, frame_seeds, open_set, run_jobs
 from sim.render import encode_image, render_frame
 from sim.scene import CarInstance, sample_car
 from workers.vision.config import Station, VehicleModel
@@ -71,7 +69,7 @@ def _render_step(job: dict) -> tuple[str, float]:
 def _series_key(station: Station, position: str, model: VehicleModel, steps: int, span_mm: float, seed: int) -> str:
     doc = {"version": SIM_VERSION, "kind": "height-series", "station": station.to_dict(), "position": position,
            "model": model.to_dict(), "steps": steps, "span_mm": span_mm, "seed": seed}
-    return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()[:16]
+    return cache_key(doc)
 
 
 def render_series(position: str = "FL", model_code: str = "A", steps: int = 120, span_mm: float = DEFAULT_SPAN_MM,
