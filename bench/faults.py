@@ -40,7 +40,7 @@ from backend.capture.sources import Trigger, TwinSource
 from backend.capture.spool import Spool
 from backend.models import Inspection
 from bench.service import stored_counts
-from bench.stack import PrivatePostgres, PrivateRedis, ServiceStack
+from bench.stack import PrivatePostgres, PrivateRedis, ServiceStack, wait_for
 from bench.webhook_receiver import Receiver
 from sim.camera import TwinCamera
 from sim.catalog import MODELS
@@ -119,8 +119,8 @@ def _run_fault(fault, prefix, stack, redis, pg, receiver, camera, config, folder
     try:
         if fault == "kill9_worker":
             capture(config.cars)
-            _wait(lambda: stored_counts(stack.sessions, prefix)["stored"] >= 1 and redis.unacked() >= 1, 120,
-                  "a worker busy with a car")
+            wait_for(lambda: stored_counts(stack.sessions, prefix)["stored"] >= 1 and redis.unacked() >= 1, 120,
+                     "a worker busy with a car", every_s=0.25, retry_on=(Exception,))
             stack.kill_worker(stack.workers[0])
             time.sleep(1.0)
             stack.start_worker()
@@ -136,7 +136,7 @@ def _run_fault(fault, prefix, stack, redis, pg, receiver, camera, config, folder
             capture(config.cars - half)
         elif fault == "restart_api":
             capture(half)
-            _wait(lambda: agent.stats.sent >= 1, 60, "the agent posting")
+            wait_for(lambda: agent.stats.sent >= 1, 60, "the agent posting", every_s=0.25)
             stack.stop_api(kill=True)
             capture(config.cars - half)
             stack.start_api()
@@ -145,8 +145,10 @@ def _run_fault(fault, prefix, stack, redis, pg, receiver, camera, config, folder
             capture(config.cars, every_s=config.api_stop_s / config.cars)
             spooled_during_outage = len(spool)
             stack.start_api()
-        settle = _wait(lambda: len(spool) == 0 and stored_counts(stack.sessions, prefix)["stored"] == len(captured)
-                       and len(_webhooks(receiver, prefix)[0]) == len(captured), config.settle_timeout_s, None)
+        # the database may be restarting under the check: look again
+        settle = wait_for(lambda: len(spool) == 0 and stored_counts(stack.sessions, prefix)["stored"] == len(captured)
+                          and len(_webhooks(receiver, prefix)[0]) == len(captured), config.settle_timeout_s, None,
+                          every_s=0.25, retry_on=(Exception,))
         time.sleep(2 * config.sweep_interval_s)  # a late repeat would show now
     finally:
         agent.stop()
@@ -189,20 +191,6 @@ def _in_capture_order(stack: ServiceStack, captured: list[str]) -> bool:
         arrived = [vin for (vin,) in db.execute(select(Inspection.vin).where(Inspection.vin.in_(captured))
                                                 .order_by(Inspection.submitted_at, Inspection.id))]
     return arrived == captured
-
-
-def _wait(predicate, timeout_s: float, what: str | None) -> bool:
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        try:
-            if predicate():
-                return True
-        except Exception:  # the database restarting under the check: look again
-            pass
-        time.sleep(0.25)
-    if what is not None:
-        raise RuntimeError(f"timed out waiting for {what}")
-    return False
 
 
 def format_faults(results: list[dict]) -> str:

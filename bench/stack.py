@@ -34,14 +34,95 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
-def _wait_port(port: int, timeout_s: float = 30.0) -> None:
+def wait_for(predicate, timeout_s: float = 120.0, what: str | None = "condition", every_s: float = 0.2,
+             retry_on: tuple[type[BaseException], ...] = ()):
+    """Poll predicate() until it returns something truthy, and return that: a deadline for a hung
+    process, not a timing test. An exception of a retry_on type counts as not yet (a server
+    restarting under the check). Past the deadline: TimeoutError naming `what`, or False when
+    what is None."""
     deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
+    while True:
+        try:
+            value = predicate()
+            if value:
+                return value
+        except retry_on:
+            pass
+        if time.monotonic() >= deadline:
+            if what is None:
+                return False
+            raise TimeoutError(f"timed out after {timeout_s:g} s waiting for {what}")
+        time.sleep(every_s)
+
+
+def _wait_port(port: int, timeout_s: float = 30.0) -> None:
+    def listening() -> bool:
         with socket.socket() as s:
-            if s.connect_ex(("127.0.0.1", port)) == 0:
-                return
-        time.sleep(0.1)
-    raise RuntimeError(f"nothing listens on port {port} after {timeout_s:g} s")
+            return s.connect_ex(("127.0.0.1", port)) == 0
+
+    wait_for(listening, timeout_s, f"a server on port {port}", every_s=0.1)
+
+
+def create_database(prefix: str) -> tuple[str, str]:
+    """A new database on the shared PostgreSQL under a unique name: (name, SQLAlchemy URL)."""
+    import psycopg
+
+    name = f"{prefix}_{uuid.uuid4().hex[:10]}"
+    with psycopg.connect(PG_ADMIN, autocommit=True) as conn:
+        conn.execute(f'CREATE DATABASE "{name}"')
+    base = PG_ADMIN.rsplit("/", 1)[0].replace("postgresql://", "postgresql+psycopg://", 1)
+    return name, f"{base}/{name}"
+
+
+def drop_database(name: str) -> None:
+    import psycopg
+
+    with psycopg.connect(PG_ADMIN, autocommit=True) as conn:
+        conn.execute(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)')
+
+
+def delete_queues(settings: Settings) -> None:
+    """The Redis keys of the settings' queues (their names carry its unique queue prefix)."""
+    import redis
+
+    client = redis.Redis.from_url(settings.broker_url)
+    keys = list(client.scan_iter(f"*{settings.queue_prefix}*"))
+    if keys:
+        client.delete(*keys)
+
+
+def prepare_database(settings: Settings) -> dict:
+    """Migrate and seed the settings' database; the credentials (also saved in its data_dir)."""
+    from backend.db import make_engine, make_sessionmaker
+    from backend.migrate import upgrade
+    from backend.seed import save_credentials, seed_twin
+
+    upgrade(settings.sqlalchemy_url)
+    engine = make_engine(settings.sqlalchemy_url)
+    try:
+        with make_sessionmaker(engine)() as db:
+            creds = seed_twin(db)
+    finally:
+        engine.dispose()
+    save_credentials(settings.data_dir, creds)
+    return creds
+
+
+def service_env(settings: Settings, extra: dict[str, str] | None = None) -> dict[str, str]:
+    """The environment that gives a `wheelarch serve` or `worker` process these settings."""
+    env = {**os.environ, "WHEELARCH_DATA_DIR": str(settings.data_dir), "WHEELARCH_BROKER_URL": settings.broker_url,
+           "WHEELARCH_QUEUE_PREFIX": settings.queue_prefix,
+           "WHEELARCH_WEBHOOK_BACKOFF_S": str(settings.webhook_backoff_s)}
+    if settings.database_url:
+        env["WHEELARCH_DATABASE_URL"] = settings.database_url
+    return {**env, **(extra or {})}
+
+
+def spawn(settings: Settings, args: list[str], log, extra_env: dict[str, str] | None = None) -> subprocess.Popen:
+    """`wheelarch ARGS` as a child process with these settings, in a session of its own (so that a
+    kill of its group takes a worker's pool processes with it)."""
+    return subprocess.Popen([sys.executable, "-m", "wheelarch.cli", *args], env=service_env(settings, extra_env),
+                            cwd=REPO, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
 
 
 class PrivateRedis:
@@ -116,8 +197,6 @@ class ServiceStack:
 
     def __init__(self, embedded: bool = False, database_url: str | None = None, broker_url: str | None = None,
                  env: dict[str, str] | None = None, folder: Path | None = None):
-        import psycopg
-
         self.folder = Path(folder or tempfile.mkdtemp(prefix="wheelarch-stack-"))
         self.folder.mkdir(parents=True, exist_ok=True)
         self.db_name = None
@@ -125,11 +204,7 @@ class ServiceStack:
             self.settings = Settings(data_dir=self.folder, broker_url="filesystem://")
         else:
             if database_url is None:
-                self.db_name = f"wheelarch_bench_{uuid.uuid4().hex[:8]}"
-                with psycopg.connect(PG_ADMIN, autocommit=True) as conn:
-                    conn.execute(f'CREATE DATABASE "{self.db_name}"')
-                base = PG_ADMIN.rsplit("/", 1)[0].replace("postgresql://", "postgresql+psycopg://", 1)
-                database_url = f"{base}/{self.db_name}"
+                self.db_name, database_url = create_database("wheelarch_bench")
             self.settings = Settings(data_dir=self.folder, database_url=database_url,
                                      broker_url=broker_url or REDIS_URL,
                                      queue_prefix=f"wheelarch-bench-{uuid.uuid4().hex[:8]}")
@@ -142,25 +217,12 @@ class ServiceStack:
         self.engine = None
         self.creds: dict = {}
 
-    def env(self) -> dict[str, str]:
-        s = self.settings
-        env = {**os.environ, "WHEELARCH_DATA_DIR": str(s.data_dir), "WHEELARCH_BROKER_URL": s.broker_url,
-               "WHEELARCH_QUEUE_PREFIX": s.queue_prefix, **self.extra_env}
-        if s.database_url:
-            env["WHEELARCH_DATABASE_URL"] = s.database_url
-        return env
-
     def prepare(self) -> None:
         from backend.db import make_engine, make_sessionmaker
-        from backend.migrate import upgrade
-        from backend.seed import save_credentials, seed_twin
 
-        upgrade(self.settings.sqlalchemy_url)
+        self.creds = prepare_database(self.settings)
         self.engine = make_engine(self.settings.sqlalchemy_url)
         self.sessions = make_sessionmaker(self.engine)
-        with self.sessions() as db:
-            self.creds = seed_twin(db)
-        save_credentials(self.folder, self.creds)
 
     def start(self, workers: int) -> None:
         """prepare(), then the API and `workers` workers, until ready."""
@@ -171,9 +233,7 @@ class ServiceStack:
         self.wait_ready()
 
     def _spawn(self, *args: str) -> subprocess.Popen:
-        # a session of its own: kill_worker takes the pool's child processes with it
-        return subprocess.Popen([sys.executable, "-m", "wheelarch.cli", *args], env=self.env(), cwd=REPO,
-                                stdout=self._log, stderr=subprocess.STDOUT, start_new_session=True)
+        return spawn(self.settings, list(args), self._log, self.extra_env)
 
     def start_api(self, wait: bool = True) -> None:
         self.api = self._spawn("serve", "--port", str(self.port))
@@ -197,17 +257,13 @@ class ServiceStack:
         self.workers.remove(proc)
 
     def wait_ready(self, timeout_s: float = 60.0) -> None:
-        deadline = time.monotonic() + timeout_s
-        while time.monotonic() < deadline:
+        def ready() -> bool:
             if self.api is not None and self.api.poll() is not None:
                 raise RuntimeError(f"the API exited during start-up (log: {self.folder / 'processes.log'})")
-            try:
-                if httpx.get(f"{self.url}/readyz", timeout=2).status_code == 200:
-                    return
-            except httpx.HTTPError:
-                pass
-            time.sleep(0.2)
-        raise RuntimeError(f"the service did not become ready (log: {self.folder / 'processes.log'})")
+            return httpx.get(f"{self.url}/readyz", timeout=2).status_code == 200
+
+        wait_for(ready, timeout_s, f"the service to become ready (log: {self.folder / 'processes.log'})",
+                 retry_on=(httpx.HTTPError,))
 
     def close(self) -> None:
         for proc in list(self.workers):
@@ -217,17 +273,9 @@ class ServiceStack:
         if self.engine is not None:
             self.engine.dispose()
         if self.db_name:
-            import psycopg
-
-            with psycopg.connect(PG_ADMIN, autocommit=True) as conn:
-                conn.execute(f'DROP DATABASE IF EXISTS "{self.db_name}" WITH (FORCE)')
+            drop_database(self.db_name)
         if self.settings.broker_url == REDIS_URL:
-            import redis
-
-            client = redis.Redis.from_url(REDIS_URL)
-            keys = list(client.scan_iter(f"*{self.settings.queue_prefix}*"))
-            if keys:
-                client.delete(*keys)
+            delete_queues(self.settings)
         self._log.close()
 
 

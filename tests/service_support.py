@@ -6,47 +6,21 @@ prefix, and their Redis keys are deleted at the end. Frames are the twin's (test
 
 from __future__ import annotations
 
-import os
 import subprocess
-import sys
-import time
 import uuid
 from datetime import UTC, datetime
 from pathlib import Path
 
-import psycopg
 import pytest
 
 from backend.settings import Settings
-from bench.stack import PG_ADMIN, REDIS_URL, REPO, free_port
-
-
-def create_database(prefix: str = "wheelarch_test") -> tuple[str, str]:
-    name = f"{prefix}_{uuid.uuid4().hex[:10]}"
-    with psycopg.connect(PG_ADMIN, autocommit=True) as conn:
-        conn.execute(f'CREATE DATABASE "{name}"')
-    base = PG_ADMIN.rsplit("/", 1)[0].replace("postgresql://", "postgresql+psycopg://", 1)
-    return name, f"{base}/{name}"
-
-
-def drop_database(name: str) -> None:
-    with psycopg.connect(PG_ADMIN, autocommit=True) as conn:
-        conn.execute(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)')
-
-
-def delete_queues(settings: Settings) -> None:
-    import redis
-
-    client = redis.Redis.from_url(settings.broker_url)
-    for pattern in (f"{settings.queue_prefix}*", f"*{settings.queue_prefix}*"):
-        keys = list(client.scan_iter(pattern))
-        if keys:
-            client.delete(*keys)
+from bench.stack import (REDIS_URL, create_database, delete_queues, drop_database, free_port, prepare_database,
+                         spawn, wait_for)
 
 
 @pytest.fixture(scope="session")
 def pg_database():
-    name, url = create_database()
+    name, url = create_database("wheelarch_test")
     yield url
     drop_database(name)
 
@@ -59,20 +33,6 @@ def service_settings(pg_database, tmp_path_factory) -> Settings:
     prepare_database(settings)
     yield settings
     delete_queues(settings)
-
-
-def prepare_database(settings: Settings) -> dict:
-    """Migrate and seed the settings' database; the credentials (also in its data_dir)."""
-    from backend.db import make_engine, make_sessionmaker
-    from backend.migrate import upgrade
-    from backend.seed import read_credentials, save_credentials, seed_twin
-
-    upgrade(settings.sqlalchemy_url)
-    engine = make_engine(settings.sqlalchemy_url)
-    with make_sessionmaker(engine)() as db:
-        save_credentials(settings.data_dir, seed_twin(db))
-    engine.dispose()
-    return read_credentials(settings.data_dir)
 
 
 @pytest.fixture(scope="session")
@@ -137,30 +97,8 @@ def car_form(twin_car, vin: str = "WTWINTEST0000001", model: str = "A", station:
     return data, files
 
 
-def wait_for(predicate, timeout_s: float = 120.0, every_s: float = 0.2, what: str = "condition"):
-    """Poll until predicate() returns something truthy (a deadline for a hung worker, not a timing test)."""
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        value = predicate()
-        if value:
-            return value
-        time.sleep(every_s)
-    raise AssertionError(f"timed out waiting for {what}")
-
-
-def service_env(settings: Settings) -> dict[str, str]:
-    env = {**os.environ, "WHEELARCH_DATA_DIR": str(settings.data_dir), "WHEELARCH_BROKER_URL": settings.broker_url,
-           "WHEELARCH_QUEUE_PREFIX": settings.queue_prefix,
-           "WHEELARCH_WEBHOOK_BACKOFF_S": str(settings.webhook_backoff_s)}
-    if settings.database_url:
-        env["WHEELARCH_DATABASE_URL"] = settings.database_url
-    return env
-
-
 def start_worker(settings: Settings, log_path: Path) -> subprocess.Popen:
-    log = open(log_path, "wb")
-    return subprocess.Popen([sys.executable, "-m", "wheelarch.cli", "worker", "--loglevel", "INFO"],
-                            env=service_env(settings), cwd=REPO, stdout=log, stderr=subprocess.STDOUT)
+    return spawn(settings, ["worker", "--loglevel", "INFO"], open(log_path, "wb"))
 
 
 def stop_process(proc: subprocess.Popen) -> int:
@@ -172,27 +110,20 @@ def stop_process(proc: subprocess.Popen) -> int:
         return proc.wait()
 
 
-
-
 def start_api(settings: Settings, log_path: Path, env: dict[str, str] | None = None) -> tuple[subprocess.Popen, str]:
     """A real `wheelarch serve` on a free port (what browsers and streaming clients need); waits until ready."""
     import httpx
 
     port = free_port()
-    log = open(log_path, "wb")
-    proc = subprocess.Popen([sys.executable, "-m", "wheelarch.cli", "serve", "--port", str(port)],
-                            env={**service_env(settings), **(env or {})}, cwd=REPO, stdout=log, stderr=subprocess.STDOUT)
+    proc = spawn(settings, ["serve", "--port", str(port)], open(log_path, "wb"), env)
     url = f"http://127.0.0.1:{port}"
 
     def ready():
         if proc.poll() is not None:
             raise AssertionError(f"the API exited: {log_path.read_text()[-2000:]}")
-        try:
-            return httpx.get(f"{url}/healthz", timeout=2).status_code == 200
-        except httpx.HTTPError:
-            return False
+        return httpx.get(f"{url}/healthz", timeout=2).status_code == 200
 
-    wait_for(ready, timeout_s=60, what="the API to start")
+    wait_for(ready, timeout_s=60, what="the API to start", retry_on=(httpx.HTTPError,))
     return proc, url
 
 

@@ -17,7 +17,8 @@ from backend.models import Event, Inspection
 from backend.settings import Settings
 from backend.spc import capability, estimate_imr, gage_rr_anova
 from bench.spc import insert_series
-from tests.service_support import bearer, prepare_database, start_api, stop_process
+from bench.stack import prepare_database
+from tests.service_support import bearer, start_api, stop_process
 
 OVERVIEW_START = datetime(2026, 4, 6, 6, 0, 0)
 GRR_START = datetime(2026, 4, 8, 6, 0, 0)

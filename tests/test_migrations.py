@@ -7,7 +7,7 @@ from sqlalchemy import create_engine, inspect
 
 from backend.db import Base
 from backend.migrate import downgrade, upgrade
-from tests.service_support import create_database, drop_database
+from bench.stack import create_database, drop_database
 
 
 @pytest.fixture(params=["postgresql", "sqlite"])

@@ -8,7 +8,7 @@ import schemathesis
 from hypothesis import HealthCheck, Phase, settings
 
 from backend.settings import Settings
-from tests.service_support import REDIS_URL, create_database, delete_queues, drop_database
+from bench.stack import REDIS_URL, create_database, delete_queues, drop_database
 
 EXAMPLES_PER_OPERATION = 25  # bounds the run: ~45 operations, about a minute on this machine
 

@@ -9,8 +9,9 @@ from sqlalchemy import func, select
 
 from backend.models import Event, Inspection, WheelResult
 from backend.webhooks import verify
+from bench.stack import wait_for
 from bench.webhook_receiver import Receiver
-from tests.service_support import bearer, car_form, start_worker, stop_process, wait_for
+from tests.service_support import bearer, car_form, start_worker, stop_process
 from workers.celery_app import send_measure
 
 

@@ -13,7 +13,7 @@ import sys
 
 import httpx
 
-from tests.service_support import REPO, free_port, wait_for
+from bench.stack import REPO, free_port, wait_for
 
 
 def test_embedded_service_measures_the_line_cars_and_stops_cleanly(tmp_path):
