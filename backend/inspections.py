@@ -28,10 +28,13 @@ from backend.storage import FrameStore
 from wheelarch.files import decode_image
 from workers.vision.config import POSITIONS
 
-VIN_MAX = 32
 VIN_PATTERN = re.compile(r"[A-Z0-9-]+")  # ISO 3779 letters and digits; plants' body numbers add '-'
-# the form's text fields and their longest values (the database columns' widths)
-TEXT_FIELDS = {"vin": VIN_MAX, "model": 32, "station": 64, "captured_at": 64, "operator": 64, "shift": 32}
+# the form's text fields and their longest values: the widths of the columns they are stored in
+# (captured_at is parsed, 64 characters is ample for any ISO 8601 form)
+_COLUMNS = Inspection.__table__.c
+TEXT_FIELDS = {"vin": _COLUMNS.vin.type.length, "model": _COLUMNS.model_code.type.length,
+               "station": _COLUMNS.station_id.type.length, "captured_at": 64,
+               "operator": _COLUMNS.operator.type.length, "shift": _COLUMNS.shift.type.length}
 _DECODE_POOL = ThreadPoolExecutor(max_workers=4, thread_name_prefix="decode")
 
 
