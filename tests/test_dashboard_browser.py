@@ -15,7 +15,8 @@ import pytest
 
 from bench.live import launch_chromium, log_in
 from bench.spc import insert_series
-from tests.service_support import REPO, bearer, car_form, start_worker, stop_process
+from bench.stack import REPO
+from tests.service_support import bearer, car_form, start_worker, stop_process
 
 SHOTS = REPO / "out" / "screenshots"
 SPC_START = datetime(2026, 5, 4, 6, 0, 0)
