@@ -18,12 +18,15 @@ from wheelarch.files import load_station, read_image
 from workers.localisers import DEFAULT_DETECTOR_MODEL, load_hub_detector, make_localiser
 from workers.vision.detector import (
     DetectorHubLocaliser,
+    HubDetector,
+    Letterbox,
     box_iou,
     box_to_plane,
     circle_box,
     decode,
     letterbox,
     nms,
+    unmirror,
 )
 from workers.vision.hub import ClassicalHubLocaliser
 from workers.vision.pipeline import prepare_camera, to_grey
@@ -48,6 +51,69 @@ def test_decode_finds_each_peak_and_averages_the_boxes_around_it():
     assert found[0] == pytest.approx([40 + 2 * 0.6 / 1.5, 40, 120 + 2 * 0.6 / 1.5, 120])
     assert found[1] == pytest.approx([220, 180, 260, 220])
     assert decode(heat, boxes, min_peak=0.95)[0].shape == (0, 4)
+
+
+def test_decode_averages_only_the_3x3_cells_around_the_peak():
+    """Cells two out lie outside the region the box loss trains: their boxes stay out even when
+    they agree with the peak's."""
+    heat = np.zeros((30, 40), np.float32)
+    boxes = np.zeros((4, 30, 40), np.float32)
+    heat[10, 10], heat[10, 11], heat[10, 12] = 0.9, 0.45, 0.4
+    boxes[:, 10, 10] = [40, 40, 120, 120]
+    boxes[:, 10, 11] = [41, 40, 121, 120]
+    boxes[:, 10, 12] = [44, 40, 124, 120]  # IoU 0.9 with the peak's, but two cells out
+    found, _ = decode(heat, boxes, min_peak=0.5)
+    assert found[0] == pytest.approx([40 + 0.45 / 1.35, 40, 120 + 0.45 / 1.35, 120])
+
+
+def _maps(cells):
+    """Score and box maps with {(row, col): (score, box)}."""
+    heat = np.zeros((30, 40), np.float32)
+    boxes = np.zeros((4, 30, 40), np.float32)
+    for (r, c), (score, box) in cells.items():
+        heat[r, c], boxes[:, r, c] = score, box
+    return heat, boxes
+
+
+def test_decode_pools_the_views_cell_by_cell():
+    """The frame's and the unmirrored mirror's maps: scores averaged, every box weighted by its
+    own view's score; a peak in one view only keeps half its score."""
+    frame = _maps({(10, 10): (0.9, [40, 40, 120, 120]), (20, 30): (0.8, [220, 140, 260, 180])})
+    mirror = _maps({(10, 10): (0.6, [45, 40, 125, 120]), (10, 11): (0.3, [42, 40, 122, 120])})
+    found, scores = decode(np.stack([frame[0], mirror[0]]), np.stack([frame[1], mirror[1]]), min_peak=0.3)
+    assert scores.tolist() == pytest.approx([0.75, 0.4])
+    assert found[0] == pytest.approx([(0.9 * 40 + 0.6 * 45 + 0.3 * 42) / 1.8, 40, (0.9 * 120 + 0.6 * 125 + 0.3 * 122) / 1.8, 120])
+    assert found[1] == pytest.approx([220, 140, 260, 180])
+
+
+def test_unmirror_puts_the_mirrors_cells_and_boxes_back_on_the_frame():
+    # a box at x 40..120 of the frame is at 319-120..319-40 in the mirror, centre column 39 - 10
+    heat, boxes = unmirror(*_maps({(10, 29): (0.9, [199, 40, 279, 120])}))
+    assert heat[10, 10] == pytest.approx(0.9) and heat.sum() == pytest.approx(0.9)
+    assert boxes[:, 10, 10] == pytest.approx([40, 40, 120, 120])
+
+
+class MirrorSeeingSession:
+    """Stands in for the onnxruntime session: the frame's maps answer one box, the mirror's
+    (the second image of the batch) the same rim 2 px further right, seen mirrored."""
+
+    def get_inputs(self):
+        return [type("Input", (), {"name": "image"})()]
+
+    def run(self, _, feed):
+        batch = feed["image"]
+        assert batch.shape == (2, 1, 240, 320) and np.array_equal(batch[1, 0], batch[0, 0, :, ::-1])
+        frame = _maps({(10, 10): (0.9, [40, 40, 120, 120])})
+        mirror = _maps({(10, 29): (0.9, [319 - 122, 40, 319 - 42, 120])})
+        return np.stack([frame[0], mirror[0]])[:, None], np.stack([frame[1], mirror[1]])
+
+
+def test_detect_averages_the_frame_with_its_mirror_image():
+    grey = np.random.default_rng(0).integers(0, 255, (1536, 2048), dtype=np.uint8)
+    boxes, scores = HubDetector(MirrorSeeingSession()).detect(grey)
+    assert scores.tolist() == pytest.approx([0.9])
+    scale = 320 / 2048
+    assert boxes[0] == pytest.approx(Letterbox(scale, scale).to_full(np.array([41, 40, 121, 120])))
 
 
 def test_nms_keeps_the_best_of_overlapping_boxes():

@@ -92,26 +92,40 @@ def nms(boxes: np.ndarray, scores: np.ndarray, iou: float = NMS_IOU) -> np.ndarr
     return np.array(keep, dtype=np.intp)
 
 
+def unmirror(heatmap: np.ndarray, boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Maps of the mirrored input -> the same maps on the frame's grid: the mirror's cell column
+    c is the frame's column W - 1 - c exactly (the input width is a multiple of the stride),
+    and each box's x0 and x1 swap and mirror."""
+    heatmap, boxes = heatmap[:, ::-1], boxes[:, :, ::-1]
+    return heatmap, np.stack([INPUT_WIDTH - 1 - boxes[2], boxes[1], INPUT_WIDTH - 1 - boxes[0], boxes[3]])
+
+
 def decode(heatmap: np.ndarray, boxes: np.ndarray, min_peak: float = PEAK_SCORE) -> tuple[np.ndarray, np.ndarray]:
     """Network maps -> (boxes (K, 4) in input pixels, scores (K,)), best first.
 
     heatmap (H, W): rim-centre score per cell; boxes (4, H, W): each cell's box, x0 y0 x1 y1.
-    Each local maximum of the score is one candidate; its box is the score-weighted mean of the
-    boxes of the cells around it that agree with the peak's own (IoU > 0.6): the cells next to
-    the centre see the same rim, and their mean is finer than one cell's answer.
+    Several views of the same input on one grid (the frame and its mirror, unmirrored) may be
+    given stacked: heatmap (V, H, W), boxes (V, 4, H, W); their scores are averaged.
+    Each local maximum of the score is one candidate, scored by its mean score; its box is
+    the score-weighted mean of every view's boxes of the 3 x 3 cells around it that agree with
+    the peak's (IoU > 0.6). Only those cells: the box loss trains the cells within ~1.8 cells
+    of the rim's centre, and the boxes of cells two or more out are biased by 4 input px and more.
     """
-    h, w = heatmap.shape
-    dilated = cv2.dilate(heatmap.astype(np.float32), np.ones((3, 3), np.uint8))
-    peaks = np.argwhere((heatmap >= dilated) & (heatmap >= min_peak))
+    heatmap = np.asarray(heatmap, np.float64).reshape(-1, *np.shape(heatmap)[-2:])
+    boxes = np.asarray(boxes, np.float64).reshape(-1, 4, *heatmap.shape[-2:])
+    score = heatmap.mean(axis=0).astype(np.float32)  # float32 as cv2.dilate's, so a peak equals its dilation
+    h, w = score.shape
+    dilated = cv2.dilate(score, np.ones((3, 3), np.uint8))
+    peaks = np.argwhere((score >= dilated) & (score >= min_peak))
     out_boxes, out_scores = [], []
     for r, c in peaks:
-        r0, r1, c0, c1 = max(r - 2, 0), min(r + 3, h), max(c - 2, 0), min(c + 3, w)
-        cand = boxes[:, r0:r1, c0:c1].reshape(4, -1).T
-        weight = heatmap[r0:r1, c0:c1].reshape(-1).astype(np.float64)
-        agree = box_iou(boxes[:, r, c], cand)[0] > 0.6
-        weight = weight * agree
+        r0, r1, c0, c1 = max(r - 1, 0), min(r + 2, h), max(c - 1, 0), min(c + 2, w)
+        cand = boxes[:, :, r0:r1, c0:c1].transpose(0, 2, 3, 1).reshape(-1, 4)
+        weight = heatmap[:, r0:r1, c0:c1].reshape(-1)
+        peak_box = (boxes[:, :, r, c] * heatmap[:, r, c, None]).sum(axis=0) / max(heatmap[:, r, c].sum(), 1e-12)
+        weight = weight * (box_iou(peak_box, cand)[0] > 0.6)
         out_boxes.append((cand * weight[:, None]).sum(axis=0) / weight.sum())
-        out_scores.append(float(heatmap[r, c]))
+        out_scores.append(float(score[r, c]))
     if not out_boxes:
         return np.zeros((0, 4)), np.zeros(0)
     out_boxes, out_scores = np.array(out_boxes), np.array(out_scores)
@@ -140,36 +154,16 @@ class HubDetector:
     def detect(self, grey: np.ndarray, min_peak: float = PEAK_SCORE) -> tuple[np.ndarray, np.ndarray]:
         """Boxes (K, 4) in full-resolution pixels and their scores, best first.
 
-        The frame and its mirror image go through the network together; each box is averaged
-        with its mirrored twin, which halves the network's left/right bias for one more pass.
+        The frame and its mirror image go through the network together; the mirror's maps,
+        flipped back onto the frame's grid, are decoded with the frame's as a second view,
+        which halves the network's left/right bias for one more pass.
         """
         small, lb = letterbox(grey)
         batch = np.stack([small, small[:, ::-1]])[:, None].astype(np.float32) / 255.0
         heatmap, boxes = self.session.run(None, {self.input_name: batch})
-        found, scores = decode(heatmap[0, 0], boxes[0], min_peak)
-        mirrored, mirrored_scores = decode(heatmap[1, 0], boxes[1], min_peak)
-        found, scores = merge_mirrored(found, scores, mirrored, mirrored_scores, small.shape[1])
+        mirror_heatmap, mirror_boxes = unmirror(heatmap[1, 0], boxes[1])
+        found, scores = decode(np.stack([heatmap[0, 0], mirror_heatmap]), np.stack([boxes[0], mirror_boxes]), min_peak)
         return lb.to_full(found), scores
-
-
-def merge_mirrored(boxes: np.ndarray, scores: np.ndarray, mirrored: np.ndarray, mirrored_scores: np.ndarray,
-                   width: int) -> tuple[np.ndarray, np.ndarray]:
-    """Average each box with the box found at the same place in the mirrored input (IoU > 0.7);
-    a box without a mirrored twin keeps its own coordinates and half its score."""
-    if len(boxes) == 0:
-        return boxes, scores
-    back = np.stack([width - 1 - mirrored[:, 2], mirrored[:, 1], width - 1 - mirrored[:, 0], mirrored[:, 3]], axis=1) \
-        if len(mirrored) else np.zeros((0, 4))
-    out_boxes, out_scores = boxes.copy(), scores * 0.5
-    if len(back):
-        iou = box_iou(boxes, back)
-        for i in range(len(boxes)):
-            j = int(np.argmax(iou[i]))
-            if iou[i, j] > 0.7:
-                out_boxes[i] = (boxes[i] + back[j]) / 2
-                out_scores[i] = (scores[i] + mirrored_scores[j]) / 2
-    order = np.argsort(-out_scores, kind="stable")
-    return out_boxes[order], out_scores[order]
 
 
 def circle_box(camera: Camera, x_mm: float, z_mm: float, radius_mm: float, plane_y: float = 0.0) -> np.ndarray:
