@@ -107,6 +107,41 @@ def export(
     typer.echo(f"wrote {path} ({path.stat().st_size / 1e6:.2f} MB)")
 
 
+@app.command()
+def calibrate(
+    data: Annotated[list[Path], typer.Option("--data", help="the model's training/validation frames (YOLO folder, "
+                                                           "image list or DATA.yaml); repeat for several")],
+    out: Annotated[Path, typer.Option("--out", help="ONNX file to write (may be --model itself)")],
+    model: Annotated[Path | None, typer.Option("--model", help="ONNX file (default: the shipped detector)")] = None,
+    progress: Annotated[bool, typer.Option("--progress/--no-progress")] = True,
+) -> None:
+    """Fit the box-side offsets (mean signed error of each side) and store them in the ONNX file."""
+    try:
+        import onnx  # noqa: F401
+    except ImportError:
+        fail("writing the calibration needs onnx: pip install -e '.[train]'")
+    import cv2
+
+    from detector.calibrate import fit_box_offsets, write_box_offsets
+    from wheelarch.files import InputFileError
+    from workers.localisers import DEFAULT_DETECTOR_MODEL, load_hub_detector
+
+    cv2.setNumThreads(1)
+    items = _load(data, "train")
+    model = model or DEFAULT_DETECTOR_MODEL
+    try:
+        detector = load_hub_detector(model)
+    except InputFileError as exc:
+        fail(str(exc))
+    try:
+        offsets, n = fit_box_offsets(detector, items, progress=progress)
+    except ValueError as exc:
+        fail(f"--data: {exc}")
+    write_box_offsets(model, out, offsets)
+    typer.echo(f"box-side offsets x0 y0 x1 y1 {' '.join(f'{v:+.3f}' for v in offsets)} input px "
+               f"(mean of {n} boxes; before: {' '.join(f'{v:+.3f}' for v in detector.box_offsets)}); wrote {out}")
+
+
 @app.command("eval")
 def evaluate_cmd(
     data: Annotated[list[Path], typer.Option("--data", help="YOLO folder or DATA.yaml (its test split, else val); "

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
+from detector.calibrate import fit_box_offsets, write_box_offsets
 from detector.data import DataError, augment, load_source, parse_yolo_label
 from detector.metrics import average_precision, detection_report
 from sim.catalog import MODELS, default_station
@@ -93,9 +94,12 @@ def test_unmirror_puts_the_mirrors_cells_and_boxes_back_on_the_frame():
     assert boxes[:, 10, 10] == pytest.approx([40, 40, 120, 120])
 
 
-class MirrorSeeingSession:
-    """Stands in for the onnxruntime session: the frame's maps answer one box, the mirror's
-    (the second image of the batch) the same rim 2 px further right, seen mirrored."""
+class OneRimSession:
+    """Stands in for the onnxruntime session: the frame's maps answer one box (input px), the
+    mirror's (the second image of the batch) the same rim mirror_dx px further right, mirrored."""
+
+    def __init__(self, box, mirror_dx=0.0):
+        self.box, self.mirror_dx = np.asarray(box, float), mirror_dx
 
     def get_inputs(self):
         return [type("Input", (), {"name": "image"})()]
@@ -103,17 +107,36 @@ class MirrorSeeingSession:
     def run(self, _, feed):
         batch = feed["image"]
         assert batch.shape == (2, 1, 240, 320) and np.array_equal(batch[1, 0], batch[0, 0, :, ::-1])
-        frame = _maps({(10, 10): (0.9, [40, 40, 120, 120])})
-        mirror = _maps({(10, 29): (0.9, [319 - 122, 40, 319 - 42, 120])})
+        x0, y0, x1, y1 = self.box
+        row, col = int((y0 + y1) / 2 // 8), int((x0 + x1) / 2 // 8)
+        frame = _maps({(row, col): (0.9, self.box)})
+        mirror = _maps({(row, 39 - col): (0.9, [319 - x1 - self.mirror_dx, y0, 319 - x0 - self.mirror_dx, y1])})
         return np.stack([frame[0], mirror[0]])[:, None], np.stack([frame[1], mirror[1]])
 
 
 def test_detect_averages_the_frame_with_its_mirror_image():
     grey = np.random.default_rng(0).integers(0, 255, (1536, 2048), dtype=np.uint8)
-    boxes, scores = HubDetector(MirrorSeeingSession()).detect(grey)
+    boxes, scores = HubDetector(OneRimSession([40, 40, 120, 120], mirror_dx=2)).detect(grey)
     assert scores.tolist() == pytest.approx([0.9])
     scale = 320 / 2048
     assert boxes[0] == pytest.approx(Letterbox(scale, scale).to_full(np.array([41, 40, 121, 120])))
+
+
+def test_box_calibration_is_fitted_stored_in_the_model_and_subtracted(tmp_path):
+    """A model whose boxes are off by fixed side offsets: the fit finds them, the ONNX file
+    carries them, and the detector loaded from it answers the labelled box."""
+    cv2.imwrite(str(tmp_path / "a.png"), np.zeros((1536, 2048), np.uint8))
+    (tmp_path / "a.txt").write_text("0 0.5 0.5 0.25 0.3\n")
+    item = load_source(tmp_path)[0]
+    _, lb = letterbox(np.zeros((1536, 2048), np.uint8))
+    offsets = np.array([0.2, 0.3, -0.1, 0.05])
+    session = OneRimSession(lb.to_input(item.boxes[0]) + offsets)
+    fitted, n = fit_box_offsets(HubDetector(session), [item])
+    assert n == 1 and fitted == pytest.approx(offsets, abs=1e-4)  # float32 maps
+    model = write_box_offsets(DEFAULT_DETECTOR_MODEL, tmp_path / "calibrated.onnx", fitted)
+    assert load_hub_detector(model).box_offsets == pytest.approx(offsets, abs=1e-4)
+    boxes, _ = HubDetector(session, fitted).detect(np.zeros((1536, 2048), np.uint8))
+    assert boxes[0] == pytest.approx(item.boxes[0], abs=1e-3)
 
 
 def test_nms_keeps_the_best_of_overlapping_boxes():
@@ -315,3 +338,12 @@ def test_detector_eval_cli_writes_the_metrics(field_set, tmp_path):
     assert report["n_images"] == 12 and report["hub_center_n"] == 12
     missing = runner.invoke(app, ["detector", "eval", "--data", str(tmp_path / "nope")])
     assert missing.exit_code == 2 and "not found" in missing.output
+
+
+def test_detector_calibrate_cli_writes_the_offsets_into_a_copy(field_set, tmp_path):
+    truth, _ = field_set
+    out = tmp_path / "calibrated.onnx"
+    res = runner.invoke(app, ["detector", "calibrate", "--data", str(truth.parent), "--out", str(out), "--no-progress"])
+    assert res.exit_code == 0, res.output
+    assert "mean of 12 boxes" in res.output
+    assert np.abs(load_hub_detector(out).box_offsets).max() < 1.0  # input px: a fraction of a full-res rim's edge

@@ -11,6 +11,7 @@ estimate says which one did.
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 
 import cv2
@@ -24,6 +25,7 @@ STRIDE = 8
 MIN_SCORE = 0.5  # below this the detector is "unsure" and the fallback answers
 PEAK_SCORE = 0.05  # lowest peak reported (evaluation ranks these for mAP)
 NMS_IOU = 0.5
+BOX_OFFSETS_KEY = "box_offsets_px"  # ONNX metadata: the model's mean box-side error, x0 y0 x1 y1 input px
 # plausibility of a box as the recipe's rim: fitted radius on Y = 0 within the plane-offset
 # range of the recipe's radius, +-6 %; the box a circle's to a few % of its size
 RADIUS_TOLERANCE = 0.06
@@ -134,11 +136,16 @@ def decode(heatmap: np.ndarray, boxes: np.ndarray, min_peak: float = PEAK_SCORE)
 
 
 class HubDetector:
-    """An onnxruntime session of the hub detector: frame -> boxes in full-resolution pixels."""
+    """An onnxruntime session of the hub detector: frame -> boxes in full-resolution pixels.
 
-    def __init__(self, session) -> None:
+    box_offsets: the model's mean signed error of each box side (x0 y0 x1 y1, input px), fitted
+    on its training frames (`wheelarch detector calibrate`) and subtracted from every box.
+    """
+
+    def __init__(self, session, box_offsets=(0.0, 0.0, 0.0, 0.0)) -> None:
         self.session = session
         self.input_name = session.get_inputs()[0].name
+        self.box_offsets = np.asarray(box_offsets, np.float64).reshape(4)
 
     @classmethod
     def from_bytes(cls, model: bytes) -> "HubDetector":
@@ -149,7 +156,9 @@ class HubDetector:
         options.intra_op_num_threads = 1
         options.inter_op_num_threads = 1
         options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
-        return cls(ort.InferenceSession(model, options, providers=["CPUExecutionProvider"]))
+        session = ort.InferenceSession(model, options, providers=["CPUExecutionProvider"])
+        offsets = session.get_modelmeta().custom_metadata_map.get(BOX_OFFSETS_KEY)
+        return cls(session, json.loads(offsets) if offsets else (0.0, 0.0, 0.0, 0.0))
 
     def detect(self, grey: np.ndarray, min_peak: float = PEAK_SCORE) -> tuple[np.ndarray, np.ndarray]:
         """Boxes (K, 4) in full-resolution pixels and their scores, best first.
@@ -163,7 +172,7 @@ class HubDetector:
         heatmap, boxes = self.session.run(None, {self.input_name: batch})
         mirror_heatmap, mirror_boxes = unmirror(heatmap[1, 0], boxes[1])
         found, scores = decode(np.stack([heatmap[0, 0], mirror_heatmap]), np.stack([boxes[0], mirror_boxes]), min_peak)
-        return lb.to_full(found), scores
+        return lb.to_full(found - self.box_offsets), scores
 
 
 def circle_box(camera: Camera, x_mm: float, z_mm: float, radius_mm: float, plane_y: float = 0.0) -> np.ndarray:
