@@ -87,6 +87,16 @@ def test_decode_pools_the_views_cell_by_cell():
     assert found[1] == pytest.approx([220, 140, 260, 180])
 
 
+def test_a_views_peak_one_cell_over_keeps_its_score():
+    """Seen obliquely, the mirror's peak may lie in the next cell: each view's own best score
+    near the candidate counts, not its score at the other view's peak."""
+    frame = _maps({(10, 10): (0.8, [40, 40, 120, 120])})
+    mirror = _maps({(10, 11): (0.8, [42, 40, 122, 120])})
+    found, scores = decode(np.stack([frame[0], mirror[0]]), np.stack([frame[1], mirror[1]]), min_peak=0.5)
+    assert scores.tolist() == pytest.approx([0.8])
+    assert found[0] == pytest.approx([41, 40, 121, 120])
+
+
 def test_unmirror_puts_the_mirrors_cells_and_boxes_back_on_the_frame():
     # a box at x 40..120 of the frame is at 319-120..319-40 in the mirror, centre column 39 - 10
     heat, boxes = unmirror(*_maps({(10, 29): (0.9, [199, 40, 279, 120])}))

@@ -107,18 +107,20 @@ def decode(heatmap: np.ndarray, boxes: np.ndarray, min_peak: float = PEAK_SCORE)
 
     heatmap (H, W): rim-centre score per cell; boxes (4, H, W): each cell's box, x0 y0 x1 y1.
     Several views of the same input on one grid (the frame and its mirror, unmirrored) may be
-    given stacked: heatmap (V, H, W), boxes (V, 4, H, W); their scores are averaged.
-    Each local maximum of the score is one candidate, scored by its mean score; its box is
-    the score-weighted mean of every view's boxes of the 3 x 3 cells around it that agree with
-    the peak's (IoU > 0.6). Only those cells: the box loss trains the cells within ~1.8 cells
-    of the rim's centre, and the boxes of cells two or more out are biased by 4 input px and more.
+    given stacked: heatmap (V, H, W), boxes (V, 4, H, W).
+    Each local maximum of the views' mean score is one candidate. Its box is the score-weighted mean
+    of every view's boxes of the 3 x 3 cells around it that agree with the peak's (IoU > 0.6):
+    the box loss trains the cells within ~1.8 cells of the rim's centre, and the boxes of cells
+    two or more out are biased by 4 input px and more. Its score is the mean of each view's
+    best score in those cells, as a view's own peak may lie one cell over (an oblique rim).
     """
     heatmap = np.asarray(heatmap, np.float64).reshape(-1, *np.shape(heatmap)[-2:])
     boxes = np.asarray(boxes, np.float64).reshape(-1, 4, *heatmap.shape[-2:])
     score = heatmap.mean(axis=0).astype(np.float32)  # float32 as cv2.dilate's, so a peak equals its dilation
     h, w = score.shape
     dilated = cv2.dilate(score, np.ones((3, 3), np.uint8))
-    peaks = np.argwhere((score >= dilated) & (score >= min_peak))
+    # a candidate's score (below) is at most V times its mean score: none above min_peak is missed
+    peaks = np.argwhere((score >= dilated) & (score >= min_peak / len(heatmap)))
     out_boxes, out_scores = [], []
     for r, c in peaks:
         r0, r1, c0, c1 = max(r - 1, 0), min(r + 2, h), max(c - 1, 0), min(c + 2, w)
@@ -127,10 +129,12 @@ def decode(heatmap: np.ndarray, boxes: np.ndarray, min_peak: float = PEAK_SCORE)
         peak_box = (boxes[:, :, r, c] * heatmap[:, r, c, None]).sum(axis=0) / max(heatmap[:, r, c].sum(), 1e-12)
         weight = weight * (box_iou(peak_box, cand)[0] > 0.6)
         out_boxes.append((cand * weight[:, None]).sum(axis=0) / weight.sum())
-        out_scores.append(float(score[r, c]))
-    if not out_boxes:
+        out_scores.append(float(heatmap[:, r0:r1, c0:c1].max(axis=(1, 2)).mean()))
+    out_boxes, out_scores = np.array(out_boxes).reshape(-1, 4), np.array(out_scores)
+    found = out_scores >= min_peak
+    out_boxes, out_scores = out_boxes[found], out_scores[found]
+    if not len(out_boxes):
         return np.zeros((0, 4)), np.zeros(0)
-    out_boxes, out_scores = np.array(out_boxes), np.array(out_scores)
     keep = nms(out_boxes, out_scores)
     return out_boxes[keep], out_scores[keep]
 
