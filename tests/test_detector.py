@@ -97,6 +97,15 @@ def test_a_views_peak_one_cell_over_keeps_its_score():
     assert found[0] == pytest.approx([41, 40, 121, 120])
 
 
+def test_views_that_disagree_at_the_peak_still_give_a_box():
+    """Two views with unrelated boxes at the peak cell: the better view's box answers (no NaN)."""
+    frame = _maps({(10, 10): (0.2, [40, 40, 120, 120])})
+    mirror = _maps({(10, 10): (0.1, [200, 150, 230, 180])})
+    found, scores = decode(np.stack([frame[0], mirror[0]]), np.stack([frame[1], mirror[1]]), min_peak=0.1)
+    assert scores.tolist() == pytest.approx([0.15])
+    assert found[0] == pytest.approx([40, 40, 120, 120])
+
+
 def test_unmirror_puts_the_mirrors_cells_and_boxes_back_on_the_frame():
     # a box at x 40..120 of the frame is at 319-120..319-40 in the mirror, centre column 39 - 10
     heat, boxes = unmirror(*_maps({(10, 29): (0.9, [199, 40, 279, 120])}))

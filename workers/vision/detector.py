@@ -109,7 +109,7 @@ def decode(heatmap: np.ndarray, boxes: np.ndarray, min_peak: float = PEAK_SCORE)
     Several views of the same input on one grid (the frame and its mirror, unmirrored) may be
     given stacked: heatmap (V, H, W), boxes (V, 4, H, W).
     Each local maximum of the views' mean score is one candidate. Its box is the score-weighted mean
-    of every view's boxes of the 3 x 3 cells around it that agree with the peak's (IoU > 0.6):
+    of every view's boxes of the 3 x 3 cells around it that agree with the peak cell's (IoU > 0.6):
     the box loss trains the cells within ~1.8 cells of the rim's centre, and the boxes of cells
     two or more out are biased by 4 input px and more. Its score is the mean of each view's
     best score in those cells, as a view's own peak may lie one cell over (an oblique rim).
@@ -126,7 +126,9 @@ def decode(heatmap: np.ndarray, boxes: np.ndarray, min_peak: float = PEAK_SCORE)
         r0, r1, c0, c1 = max(r - 1, 0), min(r + 2, h), max(c - 1, 0), min(c + 2, w)
         cand = boxes[:, :, r0:r1, c0:c1].transpose(0, 2, 3, 1).reshape(-1, 4)
         weight = heatmap[:, r0:r1, c0:c1].reshape(-1)
-        peak_box = (boxes[:, :, r, c] * heatmap[:, r, c, None]).sum(axis=0) / max(heatmap[:, r, c].sum(), 1e-12)
+        # agreement with the peak cell's box of the view that scores it highest: that cell is
+        # always in (its score is > 0), so the mean is defined
+        peak_box = boxes[np.argmax(heatmap[:, r, c]), :, r, c]
         weight = weight * (box_iou(peak_box, cand)[0] > 0.6)
         out_boxes.append((cand * weight[:, None]).sum(axis=0) / weight.sum())
         out_scores.append(float(heatmap[:, r0:r1, c0:c1].max(axis=(1, 2)).mean()))
