@@ -138,8 +138,9 @@ def calibrate(
     except ValueError as exc:
         fail(f"--data: {exc}")
     write_box_offsets(model, out, offsets)
+    before = " ".join(f"{v:+.3f}" for v in detector.box_offsets)
     typer.echo(f"box-side offsets x0 y0 x1 y1 {' '.join(f'{v:+.3f}' for v in offsets)} input px "
-               f"(mean of {n} boxes; before: {' '.join(f'{v:+.3f}' for v in detector.box_offsets)}); wrote {out}")
+               f"(mean of {n} boxes; before: {before}); wrote {out}")
 
 
 @app.command("eval")

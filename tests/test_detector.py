@@ -83,7 +83,8 @@ def test_decode_pools_the_views_cell_by_cell():
     mirror = _maps({(10, 10): (0.6, [45, 40, 125, 120]), (10, 11): (0.3, [42, 40, 122, 120])})
     found, scores = decode(np.stack([frame[0], mirror[0]]), np.stack([frame[1], mirror[1]]), min_peak=0.3)
     assert scores.tolist() == pytest.approx([0.75, 0.4])
-    assert found[0] == pytest.approx([(0.9 * 40 + 0.6 * 45 + 0.3 * 42) / 1.8, 40, (0.9 * 120 + 0.6 * 125 + 0.3 * 122) / 1.8, 120])
+    x0, x1 = (0.9 * 40 + 0.6 * 45 + 0.3 * 42) / 1.8, (0.9 * 120 + 0.6 * 125 + 0.3 * 122) / 1.8
+    assert found[0] == pytest.approx([x0, 40, x1, 120])
     assert found[1] == pytest.approx([220, 140, 260, 180])
 
 
@@ -129,7 +130,8 @@ class OneRimSession:
         x0, y0, x1, y1 = self.box
         row, col = int((y0 + y1) / 2 // 8), int((x0 + x1) / 2 // 8)
         frame = _maps({(row, col): (0.9, self.box)})
-        mirror = _maps({(row, 39 - col): (0.9, [319 - x1 - self.mirror_dx, y0, 319 - x0 - self.mirror_dx, y1])})
+        dx = self.mirror_dx
+        mirror = _maps({(row, 39 - col): (0.9, [319 - x1 - dx, y0, 319 - x0 - dx, y1])})
         return np.stack([frame[0], mirror[0]])[:, None], np.stack([frame[1], mirror[1]])
 
 

@@ -177,7 +177,8 @@ class HubDetector:
         batch = np.stack([small, small[:, ::-1]])[:, None].astype(np.float32) / 255.0
         heatmap, boxes = self.session.run(None, {self.input_name: batch})
         mirror_heatmap, mirror_boxes = unmirror(heatmap[1, 0], boxes[1])
-        found, scores = decode(np.stack([heatmap[0, 0], mirror_heatmap]), np.stack([boxes[0], mirror_boxes]), min_peak)
+        views = np.stack([heatmap[0, 0], mirror_heatmap]), np.stack([boxes[0], mirror_boxes])
+        found, scores = decode(*views, min_peak)
         return lb.to_full(found - self.box_offsets), scores
 
 
