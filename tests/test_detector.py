@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
+from detector.calibrate import fit_box_offsets, write_box_offsets
 from detector.data import DataError, augment, load_source, parse_yolo_label
 from detector.metrics import average_precision, detection_report
 from sim.catalog import MODELS, default_station
@@ -18,12 +19,15 @@ from wheelarch.files import load_station, read_image
 from workers.localisers import DEFAULT_DETECTOR_MODEL, load_hub_detector, make_localiser
 from workers.vision.detector import (
     DetectorHubLocaliser,
+    HubDetector,
+    Letterbox,
     box_iou,
     box_to_plane,
     circle_box,
     decode,
     letterbox,
     nms,
+    unmirror,
 )
 from workers.vision.hub import ClassicalHubLocaliser
 from workers.vision.pipeline import prepare_camera, to_grey
@@ -48,6 +52,112 @@ def test_decode_finds_each_peak_and_averages_the_boxes_around_it():
     assert found[0] == pytest.approx([40 + 2 * 0.6 / 1.5, 40, 120 + 2 * 0.6 / 1.5, 120])
     assert found[1] == pytest.approx([220, 180, 260, 220])
     assert decode(heat, boxes, min_peak=0.95)[0].shape == (0, 4)
+
+
+def test_decode_averages_only_the_3x3_cells_around_the_peak():
+    """Cells two out lie outside the region the box loss trains: their boxes stay out even when
+    they agree with the peak's."""
+    heat = np.zeros((30, 40), np.float32)
+    boxes = np.zeros((4, 30, 40), np.float32)
+    heat[10, 10], heat[10, 11], heat[10, 12] = 0.9, 0.45, 0.4
+    boxes[:, 10, 10] = [40, 40, 120, 120]
+    boxes[:, 10, 11] = [41, 40, 121, 120]
+    boxes[:, 10, 12] = [44, 40, 124, 120]  # IoU 0.9 with the peak's, but two cells out
+    found, _ = decode(heat, boxes, min_peak=0.5)
+    assert found[0] == pytest.approx([40 + 0.45 / 1.35, 40, 120 + 0.45 / 1.35, 120])
+
+
+def _maps(cells):
+    """Score and box maps with {(row, col): (score, box)}."""
+    heat = np.zeros((30, 40), np.float32)
+    boxes = np.zeros((4, 30, 40), np.float32)
+    for (r, c), (score, box) in cells.items():
+        heat[r, c], boxes[:, r, c] = score, box
+    return heat, boxes
+
+
+def test_decode_pools_the_views_cell_by_cell():
+    """The frame's and the unmirrored mirror's maps: scores averaged, every box weighted by its
+    own view's score; a peak in one view only keeps half its score."""
+    frame = _maps({(10, 10): (0.9, [40, 40, 120, 120]), (20, 30): (0.8, [220, 140, 260, 180])})
+    mirror = _maps({(10, 10): (0.6, [45, 40, 125, 120]), (10, 11): (0.3, [42, 40, 122, 120])})
+    found, scores = decode(np.stack([frame[0], mirror[0]]), np.stack([frame[1], mirror[1]]), min_peak=0.3)
+    assert scores.tolist() == pytest.approx([0.75, 0.4])
+    x0, x1 = (0.9 * 40 + 0.6 * 45 + 0.3 * 42) / 1.8, (0.9 * 120 + 0.6 * 125 + 0.3 * 122) / 1.8
+    assert found[0] == pytest.approx([x0, 40, x1, 120])
+    assert found[1] == pytest.approx([220, 140, 260, 180])
+
+
+def test_a_views_peak_one_cell_over_keeps_its_score():
+    """Seen obliquely, the mirror's peak may lie in the next cell: each view's own best score
+    near the candidate counts, not its score at the other view's peak."""
+    frame = _maps({(10, 10): (0.8, [40, 40, 120, 120])})
+    mirror = _maps({(10, 11): (0.8, [42, 40, 122, 120])})
+    found, scores = decode(np.stack([frame[0], mirror[0]]), np.stack([frame[1], mirror[1]]), min_peak=0.5)
+    assert scores.tolist() == pytest.approx([0.8])
+    assert found[0] == pytest.approx([41, 40, 121, 120])
+
+
+def test_views_that_disagree_at_the_peak_still_give_a_box():
+    """Two views with unrelated boxes at the peak cell: the better view's box answers (no NaN)."""
+    frame = _maps({(10, 10): (0.2, [40, 40, 120, 120])})
+    mirror = _maps({(10, 10): (0.1, [200, 150, 230, 180])})
+    found, scores = decode(np.stack([frame[0], mirror[0]]), np.stack([frame[1], mirror[1]]), min_peak=0.1)
+    assert scores.tolist() == pytest.approx([0.15])
+    assert found[0] == pytest.approx([40, 40, 120, 120])
+
+
+def test_unmirror_puts_the_mirrors_cells_and_boxes_back_on_the_frame():
+    # a box at x 40..120 of the frame is at 319-120..319-40 in the mirror, centre column 39 - 10
+    heat, boxes = unmirror(*_maps({(10, 29): (0.9, [199, 40, 279, 120])}))
+    assert heat[10, 10] == pytest.approx(0.9) and heat.sum() == pytest.approx(0.9)
+    assert boxes[:, 10, 10] == pytest.approx([40, 40, 120, 120])
+
+
+class OneRimSession:
+    """Stands in for the onnxruntime session: the frame's maps answer one box (input px), the
+    mirror's (the second image of the batch) the same rim mirror_dx px further right, mirrored."""
+
+    def __init__(self, box, mirror_dx=0.0):
+        self.box, self.mirror_dx = np.asarray(box, float), mirror_dx
+
+    def get_inputs(self):
+        return [type("Input", (), {"name": "image"})()]
+
+    def run(self, _, feed):
+        batch = feed["image"]
+        assert batch.shape == (2, 1, 240, 320) and np.array_equal(batch[1, 0], batch[0, 0, :, ::-1])
+        x0, y0, x1, y1 = self.box
+        row, col = int((y0 + y1) / 2 // 8), int((x0 + x1) / 2 // 8)
+        frame = _maps({(row, col): (0.9, self.box)})
+        dx = self.mirror_dx
+        mirror = _maps({(row, 39 - col): (0.9, [319 - x1 - dx, y0, 319 - x0 - dx, y1])})
+        return np.stack([frame[0], mirror[0]])[:, None], np.stack([frame[1], mirror[1]])
+
+
+def test_detect_averages_the_frame_with_its_mirror_image():
+    grey = np.random.default_rng(0).integers(0, 255, (1536, 2048), dtype=np.uint8)
+    boxes, scores = HubDetector(OneRimSession([40, 40, 120, 120], mirror_dx=2)).detect(grey)
+    assert scores.tolist() == pytest.approx([0.9])
+    scale = 320 / 2048
+    assert boxes[0] == pytest.approx(Letterbox(scale, scale).to_full(np.array([41, 40, 121, 120])))
+
+
+def test_box_calibration_is_fitted_stored_in_the_model_and_subtracted(tmp_path):
+    """A model whose boxes are off by fixed side offsets: the fit finds them, the ONNX file
+    carries them, and the detector loaded from it answers the labelled box."""
+    cv2.imwrite(str(tmp_path / "a.png"), np.zeros((1536, 2048), np.uint8))
+    (tmp_path / "a.txt").write_text("0 0.5 0.5 0.25 0.3\n")
+    item = load_source(tmp_path)[0]
+    _, lb = letterbox(np.zeros((1536, 2048), np.uint8))
+    offsets = np.array([0.2, 0.3, -0.1, 0.05])
+    session = OneRimSession(lb.to_input(item.boxes[0]) + offsets)
+    fitted, n = fit_box_offsets(HubDetector(session), [item])
+    assert n == 1 and fitted == pytest.approx(offsets, abs=1e-4)  # float32 maps
+    model = write_box_offsets(DEFAULT_DETECTOR_MODEL, tmp_path / "calibrated.onnx", fitted)
+    assert load_hub_detector(model).box_offsets == pytest.approx(offsets, abs=1e-4)
+    boxes, _ = HubDetector(session, fitted).detect(np.zeros((1536, 2048), np.uint8))
+    assert boxes[0] == pytest.approx(item.boxes[0], abs=1e-3)
 
 
 def test_nms_keeps_the_best_of_overlapping_boxes():
@@ -249,3 +359,12 @@ def test_detector_eval_cli_writes_the_metrics(field_set, tmp_path):
     assert report["n_images"] == 12 and report["hub_center_n"] == 12
     missing = runner.invoke(app, ["detector", "eval", "--data", str(tmp_path / "nope")])
     assert missing.exit_code == 2 and "not found" in missing.output
+
+
+def test_detector_calibrate_cli_writes_the_offsets_into_a_copy(field_set, tmp_path):
+    truth, _ = field_set
+    out = tmp_path / "calibrated.onnx"
+    res = runner.invoke(app, ["detector", "calibrate", "--data", str(truth.parent), "--out", str(out), "--no-progress"])
+    assert res.exit_code == 0, res.output
+    assert "mean of 12 boxes" in res.output
+    assert np.abs(load_hub_detector(out).box_offsets).max() < 1.0  # input px: a fraction of a full-res rim's edge
