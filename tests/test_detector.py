@@ -76,12 +76,17 @@ def _maps(cells):
     return heat, boxes
 
 
+def _decode_views(frame_cells: dict, mirror_cells: dict, min_peak: float):
+    """decode() of a frame's and its (already unmirrored) mirror's maps, each made by _maps."""
+    frame, mirror = _maps(frame_cells), _maps(mirror_cells)
+    return decode(np.stack([frame[0], mirror[0]]), np.stack([frame[1], mirror[1]]), min_peak=min_peak)
+
+
 def test_decode_pools_the_views_cell_by_cell():
     """The frame's and the unmirrored mirror's maps: scores averaged, every box weighted by its
     own view's score; a peak in one view only keeps half its score."""
-    frame = _maps({(10, 10): (0.9, [40, 40, 120, 120]), (20, 30): (0.8, [220, 140, 260, 180])})
-    mirror = _maps({(10, 10): (0.6, [45, 40, 125, 120]), (10, 11): (0.3, [42, 40, 122, 120])})
-    found, scores = decode(np.stack([frame[0], mirror[0]]), np.stack([frame[1], mirror[1]]), min_peak=0.3)
+    found, scores = _decode_views({(10, 10): (0.9, [40, 40, 120, 120]), (20, 30): (0.8, [220, 140, 260, 180])},
+                                  {(10, 10): (0.6, [45, 40, 125, 120]), (10, 11): (0.3, [42, 40, 122, 120])}, 0.3)
     assert scores.tolist() == pytest.approx([0.75, 0.4])
     x0, x1 = (0.9 * 40 + 0.6 * 45 + 0.3 * 42) / 1.8, (0.9 * 120 + 0.6 * 125 + 0.3 * 122) / 1.8
     assert found[0] == pytest.approx([x0, 40, x1, 120])
@@ -91,18 +96,15 @@ def test_decode_pools_the_views_cell_by_cell():
 def test_a_views_peak_one_cell_over_keeps_its_score():
     """Seen obliquely, the mirror's peak may lie in the next cell: each view's own best score
     near the candidate counts, not its score at the other view's peak."""
-    frame = _maps({(10, 10): (0.8, [40, 40, 120, 120])})
-    mirror = _maps({(10, 11): (0.8, [42, 40, 122, 120])})
-    found, scores = decode(np.stack([frame[0], mirror[0]]), np.stack([frame[1], mirror[1]]), min_peak=0.5)
+    found, scores = _decode_views({(10, 10): (0.8, [40, 40, 120, 120])}, {(10, 11): (0.8, [42, 40, 122, 120])}, 0.5)
     assert scores.tolist() == pytest.approx([0.8])
     assert found[0] == pytest.approx([41, 40, 121, 120])
 
 
 def test_views_that_disagree_at_the_peak_still_give_a_box():
     """Two views with unrelated boxes at the peak cell: the better view's box answers (no NaN)."""
-    frame = _maps({(10, 10): (0.2, [40, 40, 120, 120])})
-    mirror = _maps({(10, 10): (0.1, [200, 150, 230, 180])})
-    found, scores = decode(np.stack([frame[0], mirror[0]]), np.stack([frame[1], mirror[1]]), min_peak=0.1)
+    found, scores = _decode_views({(10, 10): (0.2, [40, 40, 120, 120])}, {(10, 10): (0.1, [200, 150, 230, 180])},
+                                  0.1)
     assert scores.tolist() == pytest.approx([0.15])
     assert found[0] == pytest.approx([40, 40, 120, 120])
 
