@@ -198,13 +198,12 @@ def cusum_chart(means, sizes, limits: ChartLimits, k: float = 0.5, h: float = 5.
     x = np.asarray(means, dtype=float)
     n = np.asarray(sizes, dtype=float)
     zs = (x - limits.center) / (limits.sigma / np.sqrt(n))
-    upper = np.empty(len(zs))
-    lower = np.empty(len(zs))
-    cu = cl = 0.0
-    for i, zi in enumerate(zs):  # a recursion with a floor at zero: no closed vector form
-        cu = max(0.0, cu + zi - k)
-        cl = min(0.0, cl + zi + k)
-        upper[i], lower[i] = cu, cl
+    # C+_i = max(0, C+_(i-1) + z_i - k) is the running sum less its lowest point so far (floored
+    # at the start's 0), and C-_i alike: cumulative sums instead of a loop over every point
+    rise = np.cumsum(zs - k)
+    upper = rise - np.minimum.accumulate(np.minimum(rise, 0.0))
+    fall = np.cumsum(zs + k)
+    lower = fall - np.maximum.accumulate(np.maximum(fall, 0.0))
     signals = np.nonzero((upper > h) | (lower < -h))[0].tolist()
     ones = np.ones(len(zs))
     return Chart("cusum", limits, upper, n.astype(int), 0.0, -h * ones, h * ones, {1: signals} if signals else {},
