@@ -115,3 +115,23 @@ def test_gage_rr_rejects_unbalanced_or_tiny_studies():
     y[0, 0, 0] = np.nan
     with pytest.raises(ValueError):
         gage_rr_anova(y)
+
+
+def test_cusum_sums_are_the_tabular_recursion():
+    """C+_i = max(0, C+_(i-1) + z_i - k), C-_i = min(0, C-_(i-1) + z_i + k), signal beyond +-h."""
+    from backend.spc import ChartLimits, cusum_chart
+
+    rng = np.random.default_rng(3)
+    x = 10.0 + 0.2 * rng.standard_normal(20000)
+    x[12000:] += 0.15  # a shift of 0.75 sigma: the upper sum must climb and signal
+    limits = ChartLimits(center=10.0, sigma=0.2, dispersion_center=0.0, points=len(x))
+    chart = cusum_chart(x, np.ones(len(x)), limits, k=0.5, h=5.0)
+    upper, lower, cu, cl = [], [], 0.0, 0.0
+    for z in (x - 10.0) / 0.2:
+        cu, cl = max(0.0, cu + z - 0.5), min(0.0, cl + z + 0.5)
+        upper.append(cu)
+        lower.append(cl)
+    np.testing.assert_allclose(chart.series["upper"], upper, atol=1e-9)
+    np.testing.assert_allclose(chart.series["lower"], lower, atol=1e-9)
+    expected = np.nonzero((np.array(upper) > 5.0) | (np.array(lower) < -5.0))[0].tolist()
+    assert chart.violations[1] == expected and max(expected) >= 12000
