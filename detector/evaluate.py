@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 
@@ -15,18 +14,17 @@ from workers.vision.detector import INPUT_HEIGHT, INPUT_WIDTH, MIN_SCORE, HubDet
 
 def _twin_truth(items: list[LabelledImage]) -> dict[Path, tuple]:
     """For frames of twin sets (truth.jsonl and station.json beside images/): image -> (camera, hub px)."""
+    from sim.dataset import STATION_FILE, TRUTH_FILE, read_truth
     from wheelarch.files import load_station
 
     out = {}
     for folder in sorted({item.image.parent.parent for item in items}):
-        truth, station = folder / "truth.jsonl", folder / "station.json"
+        truth, station = folder / TRUTH_FILE, folder / STATION_FILE
         if not (truth.is_file() and station.is_file()):
             continue
         cameras = load_station(station).cameras
-        for line in truth.read_text().splitlines():
-            if line.strip():
-                doc = json.loads(line)
-                out[(folder / doc["image"]).resolve()] = (cameras[doc["camera"]], np.array(doc["hub_center_px"]))
+        for doc in read_truth(truth):
+            out[(folder / doc["image"]).resolve()] = (cameras[doc["camera"]], np.array(doc["hub_center_px"]))
     return out
 
 

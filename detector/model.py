@@ -65,9 +65,16 @@ class ExportedHubNet(nn.Module):
         self.register_buffer("cy", cy)
 
     def forward(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        logits, sides = self.net(x)
-        boxes = torch.stack([self.cx - sides[:, 0], self.cy - sides[:, 1], self.cx + sides[:, 2], self.cy + sides[:, 3]], 1)
-        return torch.sigmoid(logits), boxes
+        return self.outputs(*self.net(x))
+
+    def outputs(self, logits: torch.Tensor, sides: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """The network's raw maps -> the file's outputs (scores, boxes)."""
+        return torch.sigmoid(logits), sides_to_boxes(sides, self.cx, self.cy)
+
+
+def sides_to_boxes(sides: torch.Tensor, cx: torch.Tensor, cy: torch.Tensor) -> torch.Tensor:
+    """Each cell's distances to the box sides (B, 4, h, w) -> boxes x0 y0 x1 y1 in input px."""
+    return torch.stack([cx - sides[:, 0], cy - sides[:, 1], cx + sides[:, 2], cy + sides[:, 3]], 1)
 
 
 def targets(boxes: list[torch.Tensor], height: int, width: int) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
@@ -108,7 +115,7 @@ def box_loss(sides: torch.Tensor, target_box: torch.Tensor, weight: torch.Tensor
     """GIoU + L1 (per stride) of each weighted cell's box against the box it answers for."""
     h, w = sides.shape[-2:]
     cy, cx = cell_centres(h, w, sides.device)
-    pred = torch.stack([cx - sides[:, 0], cy - sides[:, 1], cx + sides[:, 2], cy + sides[:, 3]], 1)
+    pred = sides_to_boxes(sides, cx, cy)
     m = weight[:, 0] > 0
     if not m.any():
         return sides.sum() * 0.0

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -33,12 +33,10 @@ class TrainConfig:
     threads: int = 1
     steps_per_epoch: int | None = None  # None: one pass over the training images
     progress: bool = True
-    extra: dict = field(default_factory=dict)
 
 
 def _seed(seed: int) -> None:
-    torch.manual_seed(seed)
-    np.random.seed(seed)
+    torch.manual_seed(seed)  # augmentation and splits draw from their own numpy generators
 
 
 def _batch(inputs: list[tuple[np.ndarray, np.ndarray]], index: np.ndarray, rng: np.random.Generator | None):
@@ -53,8 +51,7 @@ def _batch(inputs: list[tuple[np.ndarray, np.ndarray]], index: np.ndarray, rng: 
     return x, boxes
 
 
-def _loss(net: HubNet, x: torch.Tensor, boxes: list[torch.Tensor]) -> torch.Tensor:
-    logits, sides = net(x)
+def _loss(logits: torch.Tensor, sides: torch.Tensor, boxes: list[torch.Tensor]) -> torch.Tensor:
     heat, target_box, weight = targets(boxes, logits.shape[-2], logits.shape[-1])
     return focal_loss(logits, heat) + box_loss(sides, target_box, weight)
 
@@ -68,8 +65,9 @@ def validate(net: HubNet, inputs: list[tuple[np.ndarray, np.ndarray]], scales: l
     for start in range(0, len(inputs), batch):
         index = np.arange(start, min(start + batch, len(inputs)))
         x, boxes = _batch(inputs, index, None)
-        losses.append(float(_loss(net, x, boxes)) * len(index))
-        heat, pred = exported(x)
+        logits, sides = net(x)  # once: the loss and the exported outputs come from the same maps
+        losses.append(float(_loss(logits, sides, boxes)) * len(index))
+        heat, pred = exported.outputs(logits, sides)
         for k, i in enumerate(index):
             found, scores = decode(heat[k, 0].numpy(), pred[k].numpy())
             preds.append((scales[i].to_full(found), scores))
@@ -116,7 +114,7 @@ def train(train_items: list[LabelledImage], val_items: list[LabelledImage], out:
                    leave=False)
         for step in bar:
             x, boxes = _batch(train_inputs, order[step * config.batch:(step + 1) * config.batch], rng)
-            loss = _loss(net, x, boxes)
+            loss = _loss(*net(x), boxes)
             optimiser.zero_grad()
             loss.backward()
             optimiser.step()

@@ -18,7 +18,8 @@ import cv2
 import numpy as np
 
 from workers.vision.geometry import Camera
-from workers.vision.hub import HUB_X_RANGE_MM, HUB_Z_RANGE_MM, PLANE_OFFSET_RANGE_MM, HubEstimate, HubLocaliser, RectifiedView
+from workers.vision.hub import (HUB_X_RANGE_MM, HUB_Z_RANGE_MM, HubEstimate, HubLocaliser, RectifiedView,
+                                plane_radius_range_mm)
 
 INPUT_WIDTH, INPUT_HEIGHT = 320, 240  # the network's grey input (a 2048 x 1536 frame scaled by 1/6.4)
 STRIDE = 8
@@ -258,9 +259,8 @@ class DetectorHubLocaliser:
 def plausible_rim(camera: Camera, box: np.ndarray, rim_radius_mm: float) -> tuple[float, float, float] | None:
     """(x, z, r) on Y = 0 when the box is the recipe's rim where a hub can be, else None."""
     x, z, r, misfit = box_to_plane(camera, box)
-    d_cam = abs(camera.centre_world[1])
-    radii = [rim_radius_mm * d_cam / (d_cam - off) for off in PLANE_OFFSET_RANGE_MM]
-    if not min(radii) * (1 - RADIUS_TOLERANCE) <= r <= max(radii) * (1 + RADIUS_TOLERANCE):
+    r_min, r_max = plane_radius_range_mm(camera, rim_radius_mm)
+    if not r_min * (1 - RADIUS_TOLERANCE) <= r <= r_max * (1 + RADIUS_TOLERANCE):
         return None
     if misfit > MAX_BOX_MISFIT * (box[2] - box[0]):
         return None

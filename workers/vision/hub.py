@@ -79,6 +79,14 @@ def rectify(grey: np.ndarray, view: RectifiedView) -> np.ndarray:
     return cv2.remap(half, view.map_u, view.map_v, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT, borderValue=0)
 
 
+def plane_radius_range_mm(camera: Camera, rim_radius_mm: float) -> tuple[float, float]:
+    """The radius on Y = 0 of the recipe's rim over the wheel plane's offsets: a rim whose plane
+    is at offset y looks like one of radius r * D / (D - y) on Y = 0 (D the camera's distance)."""
+    d_cam = abs(camera.centre_world[1])
+    radii = [rim_radius_mm * d_cam / (d_cam - off) for off in PLANE_OFFSET_RANGE_MM]
+    return min(radii), max(radii)
+
+
 class ClassicalHubLocaliser:
     """Circular Hough transform of known radius on the rectified reference plane.
 
@@ -104,10 +112,7 @@ class ClassicalHubLocaliser:
         ux = gx[rows, cols] / weight
         uy = gy[rows, cols] / weight
         rows, cols = rows.astype(np.float32), cols.astype(np.float32)
-        d_cam = abs(camera.centre_world[1])
-        # radius on Y = 0 of a rim whose plane is at offset y: r * D / (D - s*y)
-        radii_mm = [rim_radius_mm * d_cam / (d_cam - off) for off in PLANE_OFFSET_RANGE_MM]
-        r_lo, r_hi = min(radii_mm) / view.mm_per_px, max(radii_mm) / view.mm_per_px
+        r_lo, r_hi = (r / view.mm_per_px for r in plane_radius_range_mm(camera, rim_radius_mm))
         h, w = plane.shape
         xs, zs = view.grid_to_plane(np.arange(w), np.arange(h))
         allowed = ((zs >= HUB_Z_RANGE_MM[0]) & (zs <= HUB_Z_RANGE_MM[1]))[:, None] & (
