@@ -10,6 +10,7 @@ COPY migrations migrations
 COPY sim sim
 COPY bench bench
 COPY detector detector
+COPY frontend frontend
 RUN pip install --no-cache-dir -e .
 ENV WHEELARCH_DATA_DIR=/data OMP_NUM_THREADS=1
 EXPOSE 8000

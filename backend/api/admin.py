@@ -7,11 +7,11 @@ from typing import Annotated
 
 from fastapi import APIRouter, Depends, Query, Request
 from fastapi.security import HTTPAuthorizationCredentials
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
-from backend.api.deps import allow, bearer, current_principal, get_db
+from backend.api.deps import StrictBody, allow, bearer, current_principal, get_db
 from backend.audit import audit
 from backend.db import utcnow
 from backend.errors import APIError
@@ -23,21 +23,18 @@ from backend.security import ADMIN, CONFIGURE, MACHINE_ROLES, PEOPLE_ROLES, ROLE
 router = APIRouter(prefix="/api/v1", tags=["access"])
 
 
-class Login(BaseModel):
-    model_config = ConfigDict(extra="forbid")  # an unknown field is a mistake to report, not to drop
+class Login(StrictBody):
     username: str
     password: str
 
 
-class NewUser(BaseModel):
-    model_config = ConfigDict(extra="forbid")  # an unknown field is a mistake to report, not to drop
+class NewUser(StrictBody):
     username: str = Field(min_length=1, max_length=64)
     password: str = Field(min_length=10)
     role: str = Field(pattern="^(" + "|".join(PEOPLE_ROLES) + ")$")
 
 
-class NewKey(BaseModel):
-    model_config = ConfigDict(extra="forbid")  # an unknown field is a mistake to report, not to drop
+class NewKey(StrictBody):
     name: str = Field(min_length=1, max_length=128)
     role: str = Field(pattern="^(" + "|".join(ROLES) + ")$")
     station_id: str | None = None

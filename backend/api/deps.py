@@ -6,6 +6,7 @@ from collections.abc import Iterator
 from datetime import datetime
 
 from fastapi import Depends, Request
+from pydantic import BaseModel, ConfigDict
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from sqlalchemy import select
 from sqlalchemy.orm import Session
@@ -19,6 +20,12 @@ from backend.security import token_sha256
 from backend.settings import Settings
 
 bearer = HTTPBearer(auto_error=False, description="An API key (machines) or a session token from /api/v1/auth/login")
+
+
+class StrictBody(BaseModel):
+    """A JSON request body: an unknown field is a mistake to report (422), not to drop."""
+
+    model_config = ConfigDict(extra="forbid")
 
 
 def get_db(request: Request) -> Iterator[Session]:

@@ -18,9 +18,9 @@ from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import StreamingResponse
 from fastapi.security import HTTPAuthorizationCredentials
 from sqlalchemy import func, or_, select
-from sqlalchemy.orm import selectinload, sessionmaker
+from sqlalchemy.orm import Session, selectinload, sessionmaker
 
-from backend.api.deps import allow, bearer, principal_for_token
+from backend.api.deps import allow, bearer, get_db, principal_for_token
 from backend.errors import APIError
 from backend.models import Event, Inspection, WheelResult
 from backend.principal import Principal
@@ -154,7 +154,7 @@ def sse(ev: dict) -> bytes:
             responses={200: {"content": {"text/event-stream": {}}}})
 async def event_stream(
     request: Request, _: Annotated[Principal, Depends(allow(READ))],
-    creds: Annotated[HTTPAuthorizationCredentials, Depends(bearer)],
+    creds: Annotated[HTTPAuthorizationCredentials, Depends(bearer)], db: Annotated[Session, Depends(get_db)],
     last_event_id: Annotated[str | None, Header(alias="Last-Event-ID")] = None,
     after: Annotated[int | None, Query(ge=0, le=MAX_ID,
                                        description="start after this event id (else Last-Event-ID, else now)")] = None,
@@ -169,6 +169,9 @@ async def event_stream(
             after = -1
         if not 0 <= after <= MAX_ID:
             raise APIError(422, "invalid_field", "Last-Event-ID is not an event id", "Last-Event-ID")
+    # the request's session checked the token; a stream lasts hours, so give its connection back now
+    # (FastAPI closes a dependency's session only when the response has ended)
+    db.close()
     feed = feed_for(request)
     heartbeat_s = request.app.state.settings.stream_heartbeat_s
     queue, position = await feed.subscribe()

@@ -8,11 +8,11 @@ from typing import Annotated
 import numpy as np
 import orjson
 from fastapi import APIRouter, Depends, Query, Response
-from pydantic import BaseModel, Field
+from pydantic import Field
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
-from backend.api.deps import allow, get_db, time_window
+from backend.api.deps import StrictBody, allow, get_db, time_window
 from backend.audit import audit
 from backend.errors import APIError
 from backend.exports import ExportRow, to_csv, to_dfq
@@ -148,7 +148,7 @@ def spc_chart(
     return Response(orjson.dumps(doc, option=orjson.OPT_SERIALIZE_NUMPY), media_type="application/json")
 
 
-class BaselineIn(BaseModel):
+class BaselineIn(StrictBody):
     chart: str = Field(pattern="^(imr|xbar-r|xbar-s)$")
     subgroup: str | None = Field(default=None, pattern="^([2-9]|[1-9][0-9]+|hour|shift)$")
     station: str | None = None

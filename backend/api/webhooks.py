@@ -5,11 +5,11 @@ from __future__ import annotations
 from typing import Annotated
 
 from fastapi import APIRouter, Depends, Query, Request
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
-from backend.api.deps import allow, get_db
+from backend.api.deps import StrictBody, allow, get_db
 from backend.audit import audit
 from backend.errors import APIError
 from backend.models import WebhookDelivery, WebhookSubscription
@@ -22,8 +22,7 @@ from workers.celery_app import send_webhook
 router = APIRouter(prefix="/api/v1/webhooks", tags=["webhooks"])
 
 
-class NewSubscription(BaseModel):
-    model_config = ConfigDict(extra="forbid")  # an unknown field is a mistake to report, not to drop
+class NewSubscription(StrictBody):
     url: str = Field(pattern=r"^https?://", max_length=2000)
     event_types: list[str] = Field(default_factory=lambda: list(EVENT_TYPES))
 

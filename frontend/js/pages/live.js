@@ -128,7 +128,13 @@ export async function render(root, { params }) {
     remember(ev.inspection);
     show(ev.inspection);
   }, (state) => { conn.className = `conn ${state}`; conn.textContent = state; });
-  const latest = await api("/inspections", { params: { limit: HISTORY, station: station || null } });
+  let latest;
+  try {
+    latest = await api("/inspections", { params: { limit: HISTORY, station: station || null } });
+  } catch (error) {
+    stop(); // the page fails to open: its stream must not keep reconnecting behind the next one
+    throw error;
+  }
   const stored = latest.items.filter((x) => x.status !== "queued");
   for (const insp of stored.slice().reverse()) if (!seen.some((x) => x.id === insp.id)) remember(insp);
   if (stored.length && !car.dataset.inspectionId) show(stored[0]);
