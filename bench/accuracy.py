@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import os
+from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -135,10 +136,7 @@ def evaluate_truth_file(truth: Path, method: str = "default", scenario: str | No
     outcomes = measure_truth_file(truth, method, progress=progress, desc=f"{scenario or truth.parent.name}/{method}",
                                   localiser=hub)
     report = {"scenario": scenario or str(truth), "method": method, "localiser": localiser}
-    answered: dict[str, int] = {}
-    for o in outcomes:
-        answered[o.localiser or "none"] = answered.get(o.localiser or "none", 0) + 1
-    report["hub_answered_by"] = answered
+    report["hub_answered_by"] = dict(Counter(o.localiser or "none" for o in outcomes))
     if method == "paper":
         corr = apply_paper_correction(outcomes, _paper_calibration(seed, progress, hub))
         report["paper_correction"] = {cam: {"k1": k1, "b": b} for cam, (k1, b) in corr.items()}
@@ -202,7 +200,7 @@ def run_repeatability(repeat: int, method: str = "default", seed: int = 0, toler
 
 
 def format_table(report: dict) -> str:
-    rows = [f"scenario {report['scenario']}  method {report['method']}  localiser {report.get('localiser', 'classical')}",
+    rows = [f"scenario {report['scenario']}  method {report['method']}  localiser {report['localiser']}",
             f"{'model':<8}{'N':>6}{'rej':>6}{'MAE mm':>10}{'max mm':>10}{'SD mm':>10}{'bias mm':>10}"]
     for name, s in [*report["per_model"].items(), ("overall", report["overall"])]:
         rows.append(

@@ -173,6 +173,6 @@ def live(
     """The dashboard's live view: stored -> shown in headless Chromium, API + worker on PostgreSQL."""
     from bench.live import format_live, run_live_bench
 
-    report = run_live_bench(cars=cars, echo=typer.echo)
+    report = run_live_bench(cars=cars)
     typer.echo(format_live(report))
     _write_json(report, json_out)

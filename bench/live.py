@@ -50,7 +50,7 @@ def log_in(page, url: str, username: str, password: str, route: str = "live") ->
         page.goto(f"{url}/ui/#/{route}")
 
 
-def run_live_bench(cars: int = 25, echo=print) -> dict:
+def run_live_bench(cars: int = 25) -> dict:
     from playwright.sync_api import sync_playwright
 
     from backend.line import post_car, render_line_set, twin_cars

@@ -29,7 +29,7 @@ POLL_S = 0.02
 
 
 def run_load(cars: int = 120, rate: float = 1.0, workers: int = 2, embedded: bool = False, seed: int = 0,
-             echo=print) -> dict:
+             ) -> dict:
     line_cars = twin_cars(render_line_set())
     requests = [car_request(car, "TWIN-1", "") for car in line_cars]  # frames read once
     stack = ServiceStack(embedded=embedded)
@@ -37,7 +37,7 @@ def run_load(cars: int = 120, rate: float = 1.0, workers: int = 2, embedded: boo
         stack.start(workers)
         key = stack.creds["line_key"]
         warm_up(stack.url, key, line_cars, stack.sessions, workers)
-        report = _drive(stack, key, requests, cars, rate, random.Random(seed), echo)
+        report = _drive(stack, key, requests, cars, rate, random.Random(seed))
         report.update(stored_counts(stack.sessions, "WLOAD"))
     finally:
         stack.close()
@@ -45,7 +45,7 @@ def run_load(cars: int = 120, rate: float = 1.0, workers: int = 2, embedded: boo
             "workers": workers, "cars": cars, "rate": rate, "cpu_count": os.cpu_count(), **report}
 
 
-def _drive(stack: ServiceStack, key: str, requests, cars: int, rate: float, rng: random.Random, echo) -> dict:
+def _drive(stack: ServiceStack, key: str, requests, cars: int, rate: float, rng: random.Random) -> dict:
     submitted_at: dict[str, float] = {}  # inspection id -> start of its POST
     errors: list[str] = []
     lock = threading.Lock()

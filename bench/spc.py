@@ -18,9 +18,7 @@ import numpy as np
 import psycopg
 
 from backend.settings import Settings
-
-PG_ADMIN = "postgresql://postgres@127.0.0.1:5432/postgres"
-REDIS_URL = "redis://127.0.0.1:6379/0"
+from bench.stack import PG_ADMIN, REDIS_URL, create_database, drop_database, prepare_database
 START = datetime(2026, 1, 1)  # the bench's cars: one every STEP_S from here
 STEP_S = 30.0
 
@@ -60,33 +58,17 @@ def insert_series(pg_url: str, model: str, position: str, values, start: datetim
         conn.commit()
 
 
-def _login(client, settings: Settings) -> dict:
-    from backend.seed import read_credentials
-
-    token = client.post("/api/v1/auth/login", json=read_credentials(settings.data_dir)["admin"]).json()["token"]
-    return {"Authorization": f"Bearer {token}"}
-
-
 def run_spc_bench(n: int = 100_000, repeats: int = 15, echo=print) -> dict:
     from fastapi.testclient import TestClient
 
     from backend.app import create_app
-    from backend.db import make_engine, make_sessionmaker
-    from backend.migrate import upgrade
-    from backend.seed import save_credentials, seed_twin
 
-    db_name = f"wheelarch_bench_spc_{uuid.uuid4().hex[:8]}"
-    with psycopg.connect(PG_ADMIN, autocommit=True) as conn:
-        conn.execute(f'CREATE DATABASE "{db_name}"')
+    db_name, db_url = create_database("wheelarch_bench_spc")
     tmp = Path(tempfile.mkdtemp(prefix="wheelarch-bench-spc-"))
-    settings = Settings(data_dir=tmp, database_url=f"postgresql+psycopg://postgres@127.0.0.1:5432/{db_name}",
-                        broker_url=REDIS_URL, queue_prefix=f"wheelarch-bench-{uuid.uuid4().hex[:8]}")
+    settings = Settings(data_dir=tmp, database_url=db_url, broker_url=REDIS_URL,
+                        queue_prefix=f"wheelarch-bench-{uuid.uuid4().hex[:8]}")
     try:
-        upgrade(settings.sqlalchemy_url)
-        engine = make_engine(settings.sqlalchemy_url)
-        with make_sessionmaker(engine)() as db:
-            save_credentials(tmp, seed_twin(db))
-        engine.dispose()
+        admin = prepare_database(settings)["admin"]
         rng = np.random.default_rng(0)
         t0 = time.perf_counter()
         insert_series(settings.sqlalchemy_url, "A", "FL", 350.0 + rng.normal(0, 0.15, n), START,
@@ -104,7 +86,8 @@ def run_spc_bench(n: int = 100_000, repeats: int = 15, echo=print) -> dict:
         cases["overview (all cars)"] = f"/api/v1/overview?from={START.isoformat()}Z&to={end}"
         report: dict = {"n": n, "repeats": repeats, "seed_s": seed_s, "database": "postgresql", "cases": {}}
         with TestClient(app) as client:
-            headers = _login(client, settings)
+            token = client.post("/api/v1/auth/login", json=admin).json()["token"]
+            headers = {"Authorization": f"Bearer {token}"}
             for name, url in cases.items():
                 for _ in range(2):  # warm-up: connection pool, first-call caches
                     resp = client.get(url, headers=headers)
@@ -123,8 +106,7 @@ def run_spc_bench(n: int = 100_000, repeats: int = 15, echo=print) -> dict:
         app.state.engine.dispose()
         return report
     finally:
-        with psycopg.connect(PG_ADMIN, autocommit=True) as conn:
-            conn.execute(f'DROP DATABASE IF EXISTS "{db_name}" WITH (FORCE)')
+        drop_database(db_name)
 
 
 def format_spc(report: dict) -> str:

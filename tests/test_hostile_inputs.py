@@ -128,10 +128,10 @@ def test_hostile_form_fields_are_refused_with_a_code(case, client, tokens, twin_
 
 def test_zero_length_and_unnamed_parts(client, tokens, twin_car):
     data, files = car_form(twin_car, vin="WHOSTILEPARTS001", positions=("FR", "RL", "RR"))
-    for part in ((("FL", ("", b"", "application/octet-stream"))), ("XX", ("x.png", b"123", "image/png"))):
+    for part, code in ((("FL", ("", b"", "application/octet-stream")), "not_an_image"),
+                       (("XX", ("x.png", b"123", "image/png")), "unknown_position")):
         resp = client.post("/api/v1/inspections", data=data, files=files + [part], headers=bearer(tokens["station"]))
-        assert resp.status_code == 422 and resp.json()["code"] in ("not_an_image", "unknown_position"), resp.text
-        assert resp.json()["field"] in ("FL", "XX")
+        assert resp.status_code == 422 and resp.json()["code"] == code and resp.json()["field"] == part[0], resp.text
     raw = client.post("/api/v1/inspections", content=b"--x\r\n\r\n", headers={
         **bearer(tokens["station"]), "content-type": "multipart/form-data; boundary=x"})
     assert 400 <= raw.status_code < 500 and raw.json()["code"], raw.text

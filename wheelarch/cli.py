@@ -9,7 +9,7 @@ from typing import Annotated
 
 import typer
 
-from wheelarch.choices import Method
+from wheelarch.choices import Localiser, Method
 from wheelarch.console import fail
 
 app = typer.Typer(
@@ -30,14 +30,14 @@ def measure(
     model_code: Annotated[str | None, typer.Option("--model-code", help="Recipe code when the file holds several.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="One JSON object per image, one per line.")] = False,
     method: Annotated[Method, typer.Option("--method", help="default, or the paper's pipeline")] = Method.default,
-    localiser: Annotated[str, typer.Option("--localiser", help="hub localiser: detector (learned, classical "
-                                                               "fallback) or classical")] = "detector",
+    localiser: Annotated[Localiser, typer.Option("--localiser", help="hub localiser: detector (learned, classical "
+                                                                     "fallback) or classical")] = Localiser.detector,
     detector_model: Annotated[Path | None, typer.Option("--detector-model", help="ONNX hub detector "
                                                                                  "(default: the shipped one)")] = None,
 ) -> None:
     """Measure the arch height in each image (exit 0: all measured, 1: any rejected, 2: bad input)."""
     from wheelarch.files import InputFileError, load_station, load_vehicle_models, pick_vehicle_model, read_image
-    from workers.localisers import LOCALISERS, make_localiser
+    from workers.localisers import make_localiser
     from workers.vision.methods import measure_with, prepare
     from workers.vision.result import rejected
 
@@ -49,10 +49,8 @@ def measure(
         fail(str(exc))
     if camera not in st.cameras:
         fail(f"{station}: no camera '{camera}' (has {', '.join(st.cameras)})")
-    if localiser not in LOCALISERS:
-        fail(f"--localiser: unknown '{localiser}' (expected one of {', '.join(LOCALISERS)})")
     try:
-        hub_localiser = make_localiser(localiser, detector_model)
+        hub_localiser = make_localiser(localiser.value, detector_model)
     except InputFileError as exc:
         fail(str(exc))
     prepared = prepare(st.cameras[camera], method.value)

@@ -64,8 +64,6 @@ def read_image(path: str | Path) -> np.ndarray:
     data = np.fromfile(str(path), dtype=np.uint8) if Path(path).is_file() else None
     if data is None:
         raise ValueError("file not found")
-    if data.size == 0:
-        raise ValueError("empty file")
     return decode_image(data.tobytes())
 
 
@@ -119,16 +117,13 @@ def _image_kind(data: bytes) -> str | None:
 def _header_pixels(kind: str, data: bytes) -> int | None:
     """Width x height from the file's header, without decoding; None when the header is unreadable
     (the decoder then refuses the file)."""
-    try:
-        if kind == "png":
-            return int.from_bytes(data[16:20], "big") * int.from_bytes(data[20:24], "big")
-        if kind == "bmp":
-            return abs(int.from_bytes(data[18:22], "little", signed=True) * int.from_bytes(data[22:26], "little", signed=True))
-        if kind == "jpeg":
-            return _jpeg_pixels(data)
-        return _tiff_pixels(data)
-    except (IndexError, ValueError):
-        return None
+    if kind == "png":
+        return int.from_bytes(data[16:20], "big") * int.from_bytes(data[20:24], "big")
+    if kind == "bmp":
+        return abs(int.from_bytes(data[18:22], "little", signed=True) * int.from_bytes(data[22:26], "little", signed=True))
+    if kind == "jpeg":
+        return _jpeg_pixels(data)
+    return _tiff_pixels(data)
 
 
 _JPEG_SOF = {0xC0, 0xC1, 0xC2, 0xC3, 0xC5, 0xC6, 0xC7, 0xC9, 0xCA, 0xCB, 0xCD, 0xCE, 0xCF}
