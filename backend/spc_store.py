@@ -113,12 +113,19 @@ def limits_in_force(frozen: SpcBaseline | None, estimated: ChartLimits) -> Chart
     return ChartLimits(frozen.center, frozen.sigma, frozen.dispersion_center, frozen.points) if frozen else estimated
 
 
-def individuals_capability(db: Session, model: str, position: str, station: str | None, series: Series) -> dict:
+def capability_in_force(values: np.ndarray, series: Series, limits: ChartLimits, frozen: SpcBaseline | None) -> dict:
+    """Capability against the series' nominal +- tolerance, with the sigma of the limits in force
+    and, under a frozen baseline, its centre: the one rule of the SPC page and the overview."""
+    return capability(values, series.nominal - series.tolerance, series.nominal + series.tolerance, limits.sigma,
+                      center=limits.center if frozen else None)
+
+
+def individuals_capability(db: Session, model: str, position: str, station: str | None,
+                           series: Series) -> dict | None:
     """Capability of a series as its I-MR chart on the SPC page states it (frozen limits when there
     are); None when the heights do not vary (the SPC page answers no_variation)."""
     frozen = active_baseline(db, model, position, station, "imr", None)
     limits = limits_in_force(frozen, estimate_imr(series.values))
     if not limits.sigma > 0:
         return None
-    return capability(series.values, series.nominal - series.tolerance, series.nominal + series.tolerance,
-                      limits.sigma, center=limits.center if frozen else None)
+    return capability_in_force(series.values, series, limits, frozen)

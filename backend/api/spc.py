@@ -20,12 +20,13 @@ from backend.models import Inspection, SpcBaseline, WheelResult
 from backend.principal import Principal
 from backend.results import iso
 from backend.security import CONFIGURE, READ
-from backend.spc import (ChartLimits, Subgroups, capability, cusum_chart, estimate_imr, estimate_xbar_r,
+from backend.spc import (ChartLimits, Subgroups, cusum_chart, estimate_imr, estimate_xbar_r,
                          estimate_xbar_s, ewma_chart, gage_rr_anova, histogram, imr_chart, type1_study, xbar_r_chart,
                          xbar_s_chart)
 from backend.spc.rules import RULE_NAMES
 from backend.spc.serialize import chart_json
-from backend.spc_store import Series, active_baseline, limits_in_force, load_series, series_selection
+from backend.spc_store import (Series, active_baseline, capability_in_force, limits_in_force, load_series,
+                               series_selection)
 from workers.vision.config import POSITIONS
 
 router = APIRouter(prefix="/api/v1", tags=["spc"])
@@ -141,7 +142,7 @@ def spc_chart(
         "baseline": baseline_json(frozen),
         "violations_named": [{"rule": rule, "name": RULE_NAMES[rule], "points": idx}
                              for rule, idx in result.violations.items()],
-        "capability": capability(values, lsl, usl, limits.sigma, center=limits.center if frozen else None),
+        "capability": capability_in_force(values, series, limits, frozen),
         "histogram": histogram(values, lsl, usl),
     })
     # encoded here: FastAPI's generic encoder walks each of the ~10^5 list items and costs seconds
