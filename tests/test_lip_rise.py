@@ -78,3 +78,31 @@ def test_lip_followed_on_a_low_body_does_not_slide_to_the_band_top():
     result = measure_frame(image, prepare_camera(camera), model, "FL")
     assert result.ok, result.reason
     assert abs(result.arch_height_raw_mm - truth["arch_height_mm"]) < 0.3
+
+
+def _line_edges(dx, z, noise=0.1, seed=0):
+    return z + np.random.default_rng(seed).normal(0.0, noise, dx.shape)
+
+
+def test_the_wider_span_is_taken_where_the_arch_stays_a_parabola():
+    from workers.vision.lip import _fit_height, _wider_curve
+
+    dx = np.arange(-85.0, 85.01, 0.75)
+    z = _line_edges(dx, 800.0 - 0.002 * dx**2)
+    narrow = np.abs(dx) <= 55.0
+    height, residual, _, _ = _fit_height(dx[narrow], z[narrow])
+    wide = _wider_curve(dx[narrow], z[narrow], height, residual, dx[~narrow], z[~narrow])
+    assert wide is not None
+    assert wide[0] == pytest.approx(800.0, abs=0.05)
+    assert wide[2][:, 0].max() > 80.0  # it holds on the outer lines too
+
+
+def test_the_narrow_span_stands_where_the_arch_bends_away_further_out():
+    from workers.vision.lip import _fit_height, _wider_curve
+
+    dx = np.arange(-85.0, 85.01, 0.75)
+    # a flat-topped arch: a parabola to +-55 mm, then falling away into its corners
+    z = _line_edges(dx, 800.0 - 0.002 * dx**2 - 0.01 * np.clip(np.abs(dx) - 55.0, 0.0, None) ** 2)
+    narrow = np.abs(dx) <= 55.0
+    height, residual, _, _ = _fit_height(dx[narrow], z[narrow])
+    assert _wider_curve(dx[narrow], z[narrow], height, residual, dx[~narrow], z[~narrow]) is None

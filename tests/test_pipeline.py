@@ -140,3 +140,28 @@ def test_a_wrong_recipe_is_rejected_not_mismeasured(measured):
     wrong = dataclasses.replace(model, nominal_mm={p: v + 90.0 for p, v in model.nominal_mm.items()})
     r = measure_frame(image, prepared[line["camera"]], wrong, line["camera"])
     assert r.reason == "lip_implausible" and r.arch_height_mm is None
+
+
+@pytest.mark.parametrize("seed,code", [(1, "A"), (2, "D")])
+def test_rim_edge_blur_follows_the_optics(seed, code):
+    """The rim's blur is what the lip's step models start from: for a sharp edge, a width counted
+    in whole samples was 30 % short, and a clipped or banded lip then landed up to 0.9 mm off."""
+    import dataclasses
+
+    from sim.render import render_frame
+    from sim.scene import sample_car
+    from workers.vision.hub import ClassicalHubLocaliser
+    from workers.vision.pipeline import to_grey
+    from workers.vision.rim import fit_rim
+
+    camera = default_station().cameras["FL"]
+    prepared = prepare_camera(camera)
+    car = sample_car(MODELS[code], "FL", camera, "field", np.random.default_rng(seed))
+    radius = MODELS[code].rim_diameter_mm / 2
+    for blur_px in (0.5, 1.5):
+        image, _ = render_frame(camera, MODELS[code], dataclasses.replace(car, blur_sigma_px=blur_px),
+                                np.random.default_rng(1))
+        grey = to_grey(image)
+        rim = fit_rim(grey, camera, ClassicalHubLocaliser().locate(grey, camera, prepared.view, radius), radius)
+        # the optics' Gaussian widened by the pixel's own width (a box, variance 1/12 px^2)
+        assert rim.edge_width_px == pytest.approx(np.hypot(blur_px, np.sqrt(1 / 12)), abs=0.12)

@@ -6,7 +6,9 @@ itself. The lip is the first clear dark-to-bright step above the dark wheel well
 through the edge points of neighbouring lines gives the height at the hub's X with the noise of
 one line divided down. Each line's edge is finally placed by least squares on a blurred-step
 model of the rise (two steps where a lip band's top lies within reach), which is less noisy than
-a derivative peak and is not pulled by the band.
+a derivative peak and is not pulled by the band. The curve is measured on +-55 mm and, where the
+lines further out (to +-85 mm) agree with it, on the wider span: a parabola through more lines is
+less noisy, but only where the arch is still a parabola that far out.
 """
 
 from __future__ import annotations
@@ -28,6 +30,10 @@ SELECTION_SPACING_MM = 2.0
 SELECTION_HALF_LINES = 3  # the lip is chosen on lines at hub X +- 6 mm
 TRACK_SPACING_MM = 0.75
 TRACK_HALF_SPAN_MM = 55.0  # and measured on lines at hub X +- 55 mm
+WIDE_HALF_SPAN_MM = 85.0  # or on lines out to +- 85 mm where they agree with the +- 55 mm curve
+SPAN_AGREEMENT_SE = 3.0  # the two heights agree within this many standard errors of their difference,
+SPAN_DISAGREEMENT_SE = 7.0  # disagree beyond this; in between the wide height fades out (see _wider_curve)
+LINE_CORRELATION_GAIN = 1.2  # neighbouring lines share pixels (lag-one correlation ~0.2): sqrt(1 + 2 * 0.2)
 CURVE_DEGREE = 2  # of the polynomial through the line edges
 SEARCH_ABOVE_NOMINAL_MM = 150.0
 SEARCH_START_ABOVE_RIM_MM = 15.0
@@ -124,16 +130,22 @@ def find_lip(
         by_model = _track_by_model(grey, camera, xs, x_hub, lip_y, expected, rise, passes[-1][1])
     except Rejected:
         by_model = None
-    if by_model is not None and (rise.edge_hidden or abs(by_model[0] - height) <= MODEL_AGREEMENT_MM):
+    model_stands = by_model is not None and (rise.edge_hidden or abs(by_model[0] - height) <= MODEL_AGREEMENT_MM)
+    if model_stands:
         height, residual, used, coef, ok, z_lines = by_model
     if used.sum() < MIN_LINE_SHARE * len(xs):
         # the curve holds on a few lines only: it may have slid to another edge (a band's top)
         raise Rejected("lip_ambiguous", f"lip edge followed on {used.sum()} of {len(xs)} lines")
-    clipped = _bright_side_clipped(zs, central, height)
-    if clipped:
+    curve_points = np.stack([xs[ok][used] - x_hub, z_lines[ok][used]], axis=1)  # (dx, z) the curve holds on
+    if _bright_side_clipped(zs, central, height):
         height, residual, used, coef, ok, z_lines = _refit_clipped(
             grey, camera, xs, x_hub, lip_y, coef, blur_px * mm_per_px
         )
+        curve_points = np.stack([xs[ok][used] - x_hub, z_lines[ok][used]], axis=1)
+    elif model_stands:
+        wide = _wider_span(grey, camera, xs, x_hub, lip_y, rise, passes[-1][1], by_model)
+        if wide is not None:
+            height, coef, curve_points = wide
     if residual > 0.5:
         raise Rejected("lip_ambiguous", f"lip edge is ragged (residual {residual:.2f} mm)")
     mean_profile = central
@@ -145,7 +157,7 @@ def find_lip(
     if not np.isfinite(contrast) or contrast < MIN_STEP_DN:
         raise Rejected("lip_not_found", f"lip step of {contrast:.1f} grey levels is too faint")
     point = np.array([x_hub, lip_y, height])
-    edge_points = np.stack([xs[ok][used], np.full(used.sum(), lip_y), z_lines[ok][used]], axis=1)
+    edge_points = np.stack([x_hub + curve_points[:, 0], np.full(len(curve_points), lip_y), curve_points[:, 1]], axis=1)
     return LipEdge(
         height_mm=height,
         point_world=point,
@@ -192,6 +204,55 @@ def _fit_lines(dx, z_lines, strength, seen):
         raise Rejected("lip_ambiguous", "lip edge found on too few lines")
     height, residual, used, coef = _fit_height(dx[ok], z_lines[ok])
     return height, residual, used, coef, ok, z_lines
+
+
+def _wider_span(grey, camera, xs, x_hub, lip_y, rise: RiseModel, window_mm, narrow):
+    """The curve on lines out to WIDE_HALF_SPAN_MM where it agrees with the narrow one (see
+    _wider_curve); the outer lines' windows sit on the narrow curve extended."""
+    height, residual, used, coef, ok, z_lines = narrow
+    step = xs[1] - xs[0]
+    left = np.arange(xs[0] - step, x_hub - WIDE_HALF_SPAN_MM - 1e-9, -step)[::-1]
+    right = np.arange(xs[-1] + step, x_hub + WIDE_HALF_SPAN_MM + 1e-9, step)
+    outer = np.concatenate([left, right])
+    if outer.size == 0:
+        return None
+    try:
+        outer_track = _track_by_model(grey, camera, outer, x_hub, lip_y, _curve(coef, outer - x_hub), rise, window_mm)
+    except Rejected:
+        return None  # the outer lines leave the image or find no edge: the narrow curve it is
+    outer_ok, outer_z = outer_track[4], outer_track[5]
+    return _wider_curve((xs - x_hub)[ok][used], z_lines[ok][used], height, residual,
+                        (outer - x_hub)[outer_ok], outer_z[outer_ok])
+
+
+def _wider_curve(dx_narrow, z_narrow, narrow_height, residual, dx_outer, z_outer):
+    """The curve through the narrow and the outer line edges, if its height agrees with the
+    narrow curve's: (height, coef, the (dx, z) it holds on), else None.
+
+    A test of two nested fits (Lepski's rule): under the lines' noise alone the two heights
+    differ with variance var(narrow) - var(wide); a larger difference means the arch bends away
+    from the parabola further out, and the narrow curve stands. The noise is the narrow
+    curve's residual, which also holds the lip's own small waviness: the test is conservative.
+    Between agreement and disagreement the height moves smoothly from the wide to the narrow
+    one: a hard switch made a car near the threshold flip between the two from frame to frame,
+    which added more scatter than the wider span took away (gauge SD 0.0108 -> 0.0159 mm on one car).
+    """
+    dx = np.concatenate([dx_narrow, dx_outer])
+    z = np.concatenate([z_narrow, z_outer])
+    height, _, used, coef = _fit_height(dx, z)
+    var_gap = _height_variance(dx_narrow) - _height_variance(dx[used])
+    se = residual * LINE_CORRELATION_GAIN * np.sqrt(max(var_gap, 1e-12))
+    t = abs(height - narrow_height) / se
+    weight = float(np.clip((SPAN_DISAGREEMENT_SE - t) / (SPAN_DISAGREEMENT_SE - SPAN_AGREEMENT_SE), 0.0, 1.0))
+    if weight == 0.0:
+        return None
+    return narrow_height + weight * (height - narrow_height), coef, np.stack([dx[used], z[used]], axis=1)
+
+
+def _height_variance(dx: np.ndarray) -> float:
+    """Variance of the fitted curve's value at dx = 0, per unit variance of one line's edge."""
+    A = np.stack([dx**k for k in range(CURVE_DEGREE + 1)], axis=1)
+    return float(np.linalg.inv(A.T @ A)[0, 0])
 
 
 def _refit_clipped(grey, camera, xs, x_hub, lip_y, coef, sigma_mm):

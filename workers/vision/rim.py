@@ -22,6 +22,7 @@ N_ANGLES = 1440  # about one profile per edge pixel on a 17-inch rim at 1.1 m
 STEP_MM = 0.2
 MAX_EDGE_RESIDUAL_MM = 1.5
 MAX_RADIUS_SIGMA_MM = 0.06
+EDGE_SMOOTHING_PX = 0.9  # the edge derivative's Gaussian; wider is less noisy but the flange's ridge pulls it
 
 
 @dataclass(frozen=True)
@@ -180,7 +181,7 @@ def _refine_circle(grey, camera, centre, radius, polarity, half_window, n_angles
     """Narrow search about a known circle: the strongest edge per angle, robust fit."""
     profiles, valid, mm_per_px, angles, radii = _polar_profiles(grey, camera, centre, radius, half_window, n_angles,
                                                                 coarse=coarse)
-    edges = strongest_edges(profiles, STEP_MM, 0.9 * mm_per_px, polarity, valid)
+    edges = strongest_edges(profiles, STEP_MM, EDGE_SMOOTHING_PX * mm_per_px, polarity, valid)
     r_edge = radii[0] + edges.position
     good = np.isfinite(r_edge) & valid.all(axis=1)
     if good.sum() < n_angles * 0.3:
@@ -218,14 +219,19 @@ def _edge_blur_and_clipping(grey, camera, centre, radius, polarity) -> tuple[flo
     mean = profiles[rows].mean(axis=0)
     d = polarity * derivative(mean[None, :], step, smooth)[0]
     peak = int(np.argmax(d))
-    above = d >= d[peak] * np.exp(-0.5)
+    level = d[peak] * np.exp(-0.5)
+    above = d >= level
     left = peak
     while left > 0 and above[left - 1]:
         left -= 1
     right = peak
     while right < len(d) - 1 and above[right + 1]:
         right += 1
-    sigma_mm = 0.5 * (right - left + 1) * step
+    # where the derivative crosses the level, interpolated between samples: counted in whole
+    # samples (0.25 mm) the width of a sharp edge was off by up to 40 %
+    x_left = left - (d[left] - level) / (d[left] - d[left - 1]) if left > 0 else float(left)
+    x_right = right + (d[right] - level) / (d[right] - d[right + 1]) if right < len(d) - 1 else float(right)
+    sigma_mm = 0.5 * (x_right - x_left) * step
     return float(np.sqrt(max(sigma_mm**2 - smooth**2, 0.0))) / mm_per_px, clipped
 
 
@@ -303,7 +309,7 @@ def fit_rim(grey: np.ndarray, camera: Camera, estimate: HubEstimate, rim_radius_
     width_px = blur_px
     # a blurred step of height C has a peak slope C / (sqrt(2 pi) sigma), sigma the edge's blur
     # combined with the derivative's own smoothing
-    smoothed_sigma_mm = mm_per_px * np.hypot(blur_px, 0.9)
+    smoothed_sigma_mm = mm_per_px * np.hypot(blur_px, EDGE_SMOOTHING_PX)
     contrast = float(np.nanmedian(edges.strength[inlier])) * smoothed_sigma_mm * np.sqrt(2.0 * np.pi)
     return RimCircle(
         centre_world=centre_world,
