@@ -15,9 +15,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from wheelarch.files import IMAGE_SUFFIXES
 from workers.vision.detector import Letterbox, letterbox
-
-IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
 
 
 class DataError(Exception):

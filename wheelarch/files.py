@@ -10,6 +10,8 @@ import numpy as np
 
 from workers.vision.config import ConfigError, Station, VehicleModel, parse_station, parse_vehicle_models
 
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")  # what a folder of frames is searched for
+
 # Refuse absurd images before decoding them whole (decompression bombs).
 MAX_IMAGE_PIXELS = 60_000_000
 # A frame's file may exceed its raw pixel values by this much (headers, EXIF, a colour profile).

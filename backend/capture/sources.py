@@ -10,9 +10,8 @@ from pathlib import Path
 import numpy as np
 
 from sim.camera import Shot, TwinCamera
-from wheelarch.files import decode_image
+from wheelarch.files import IMAGE_SUFFIXES, decode_image
 
-IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
 _MEDIA = {".png": "image/png", ".jpg": "image/jpeg", ".jpeg": "image/jpeg", ".bmp": "image/bmp",
           ".tif": "image/tiff", ".tiff": "image/tiff"}
 
