@@ -14,7 +14,7 @@ import numpy as np
 
 from detector.data import LabelledImage, read_grey
 from detector.metrics import match
-from workers.vision.detector import BOX_OFFSETS_KEY, MIN_SCORE, HubDetector, letterbox
+from workers.vision.detector import BOX_OFFSETS_KEY, MIN_SCORE, HubDetector, letterbox_for
 
 
 def fit_box_offsets(detector: HubDetector, items: list[LabelledImage], min_score: float = MIN_SCORE,
@@ -30,7 +30,7 @@ def fit_box_offsets(detector: HubDetector, items: list[LabelledImage], min_score
         boxes, scores = raw.detect(grey)
         keep = scores >= min_score
         tp, matched = match(boxes[keep], scores[keep], item.boxes, 0.5)
-        _, lb = letterbox(grey)
+        _, lb = letterbox_for(grey.shape)  # the scaling detect() used, without resizing again
         for found, j in zip(boxes[keep][tp], matched[tp]):
             errors.append(lb.to_input(found) - lb.to_input(item.boxes[j]))
     if not errors:

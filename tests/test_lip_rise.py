@@ -94,7 +94,7 @@ def test_the_wider_span_is_taken_where_the_arch_stays_a_parabola():
     wide = _wider_curve(dx[narrow], z[narrow], height, residual, dx[~narrow], z[~narrow])
     assert wide is not None
     assert wide[0] == pytest.approx(800.0, abs=0.05)
-    assert wide[2][:, 0].max() > 80.0  # it holds on the outer lines too
+    assert wide[1][:, 0].max() > 80.0  # it holds on the outer lines too
 
 
 def test_the_narrow_span_stands_where_the_arch_bends_away_further_out():

@@ -1,13 +1,18 @@
 """The default pipeline stage by stage on twin frames with exact ground truth, and its rejections."""
 
+import dataclasses
+
 import cv2
 import numpy as np
 import pytest
 
 from sim.catalog import MODELS, default_station
+from sim.render import render_frame
+from sim.scene import sample_car
 from wheelarch.files import load_station, read_image
-from workers.vision.pipeline import measure_frame, measure_wheel, prepare_camera
-from workers.vision.rim import fit_circle
+from workers.vision.hub import ClassicalHubLocaliser
+from workers.vision.pipeline import measure_frame, measure_wheel, prepare_camera, to_grey
+from workers.vision.rim import fit_circle, fit_rim
 
 
 @pytest.fixture(scope="module")
@@ -146,14 +151,6 @@ def test_a_wrong_recipe_is_rejected_not_mismeasured(measured):
 def test_rim_edge_blur_follows_the_optics(seed, code):
     """The rim's blur is what the lip's step models start from: for a sharp edge, a width counted
     in whole samples was 30 % short, and a clipped or banded lip then landed up to 0.9 mm off."""
-    import dataclasses
-
-    from sim.render import render_frame
-    from sim.scene import sample_car
-    from workers.vision.hub import ClassicalHubLocaliser
-    from workers.vision.pipeline import to_grey
-    from workers.vision.rim import fit_rim
-
     camera = default_station().cameras["FL"]
     prepared = prepare_camera(camera)
     car = sample_car(MODELS[code], "FL", camera, "field", np.random.default_rng(seed))

@@ -54,11 +54,18 @@ class Letterbox:
         return (points + 0.5) * self._scales(points.shape[-1]) - 0.5
 
 
-def letterbox(grey: np.ndarray, width: int = INPUT_WIDTH, height: int = INPUT_HEIGHT) -> tuple[np.ndarray, Letterbox]:
-    """Grey frame -> (height, width) uint8 input, scaled to fit, padded with black right/below."""
-    h, w = grey.shape[:2]
+def letterbox_for(shape: tuple[int, ...], width: int = INPUT_WIDTH,
+                  height: int = INPUT_HEIGHT) -> tuple[tuple[int, int], Letterbox]:
+    """The scaled size (w, h) of a frame of this shape inside the input, and its scaling."""
+    h, w = shape[:2]
     scale = min(width / w, height / h)
     size = (max(1, round(w * scale)), max(1, round(h * scale)))
+    return size, Letterbox(size[0] / w, size[1] / h)
+
+
+def letterbox(grey: np.ndarray, width: int = INPUT_WIDTH, height: int = INPUT_HEIGHT) -> tuple[np.ndarray, Letterbox]:
+    """Grey frame -> (height, width) uint8 input, scaled to fit, padded with black right/below."""
+    size, lb = letterbox_for(grey.shape, width, height)
     small = grey
     # halvings first: OpenCV's area resize by exactly 2 is ~20x faster than one by 6.4, and
     # the composite keeps the pixel-area mapping input = scale * (full + 0.5) - 0.5
@@ -68,7 +75,7 @@ def letterbox(grey: np.ndarray, width: int = INPUT_WIDTH, height: int = INPUT_HE
     small = cv2.resize(small, size, interpolation=cv2.INTER_AREA)
     out = np.zeros((height, width), np.uint8)
     out[: size[1], : size[0]] = small
-    return out, Letterbox(size[0] / w, size[1] / h)
+    return out, lb
 
 
 def box_iou(a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -136,16 +136,17 @@ def find_lip(
     if used.sum() < MIN_LINE_SHARE * len(xs):
         # the curve holds on a few lines only: it may have slid to another edge (a band's top)
         raise Rejected("lip_ambiguous", f"lip edge followed on {used.sum()} of {len(xs)} lines")
-    curve_points = np.stack([xs[ok][used] - x_hub, z_lines[ok][used]], axis=1)  # (dx, z) the curve holds on
+    wide = None
     if _bright_side_clipped(zs, central, height):
         height, residual, used, coef, ok, z_lines = _refit_clipped(
             grey, camera, xs, x_hub, lip_y, coef, blur_px * mm_per_px
         )
-        curve_points = np.stack([xs[ok][used] - x_hub, z_lines[ok][used]], axis=1)
     elif model_stands:
         wide = _wider_span(grey, camera, xs, x_hub, lip_y, rise, passes[-1][1], by_model)
-        if wide is not None:
-            height, coef, curve_points = wide
+    if wide is not None:
+        height, curve_points = wide
+    else:
+        curve_points = np.stack([xs[ok][used] - x_hub, z_lines[ok][used]], axis=1)  # (dx, z) the curve holds on
     if residual > 0.5:
         raise Rejected("lip_ambiguous", f"lip edge is ragged (residual {residual:.2f} mm)")
     mean_profile = central
@@ -208,7 +209,8 @@ def _fit_lines(dx, z_lines, strength, seen):
 
 def _wider_span(grey, camera, xs, x_hub, lip_y, rise: RiseModel, window_mm, narrow):
     """The curve on lines out to WIDE_HALF_SPAN_MM where it agrees with the narrow one (see
-    _wider_curve); the outer lines' windows sit on the narrow curve extended."""
+    _wider_curve): (height, the (dx, z) it holds on) or None. The outer lines' windows sit on
+    the narrow curve extended."""
     height, residual, used, coef, ok, z_lines = narrow
     step = xs[1] - xs[0]
     left = np.arange(xs[0] - step, x_hub - WIDE_HALF_SPAN_MM - 1e-9, -step)[::-1]
@@ -227,7 +229,7 @@ def _wider_span(grey, camera, xs, x_hub, lip_y, rise: RiseModel, window_mm, narr
 
 def _wider_curve(dx_narrow, z_narrow, narrow_height, residual, dx_outer, z_outer):
     """The curve through the narrow and the outer line edges, if its height agrees with the
-    narrow curve's: (height, coef, the (dx, z) it holds on), else None.
+    narrow curve's: (height, the (dx, z) it holds on), else None.
 
     A test of two nested fits (Lepski's rule): under the lines' noise alone the two heights
     differ with variance var(narrow) - var(wide); a larger difference means the arch bends away
@@ -239,19 +241,19 @@ def _wider_curve(dx_narrow, z_narrow, narrow_height, residual, dx_outer, z_outer
     """
     dx = np.concatenate([dx_narrow, dx_outer])
     z = np.concatenate([z_narrow, z_outer])
-    height, _, used, coef = _fit_height(dx, z)
+    height, _, used, _ = _fit_height(dx, z)
     var_gap = _height_variance(dx_narrow) - _height_variance(dx[used])
     se = residual * LINE_CORRELATION_GAIN * np.sqrt(max(var_gap, 1e-12))
     t = abs(height - narrow_height) / se
     weight = float(np.clip((SPAN_DISAGREEMENT_SE - t) / (SPAN_DISAGREEMENT_SE - SPAN_AGREEMENT_SE), 0.0, 1.0))
     if weight == 0.0:
         return None
-    return narrow_height + weight * (height - narrow_height), coef, np.stack([dx[used], z[used]], axis=1)
+    return narrow_height + weight * (height - narrow_height), np.stack([dx[used], z[used]], axis=1)
 
 
 def _height_variance(dx: np.ndarray) -> float:
     """Variance of the fitted curve's value at dx = 0, per unit variance of one line's edge."""
-    A = np.stack([dx**k for k in range(CURVE_DEGREE + 1)], axis=1)
+    A = np.polynomial.polynomial.polyvander(dx, CURVE_DEGREE)
     return float(np.linalg.inv(A.T @ A)[0, 0])
 
 
@@ -601,7 +603,7 @@ def _curve(coef: np.ndarray, dx: np.ndarray) -> np.ndarray:
 def _fit_height(dx: np.ndarray, z: np.ndarray) -> tuple[float, float, np.ndarray, np.ndarray]:
     """Robust polynomial z(dx) through the line edges; the value at dx = 0."""
     used = np.ones(len(dx), bool)
-    A = np.stack([dx**k for k in range(CURVE_DEGREE + 1)], axis=1)
+    A = np.polynomial.polynomial.polyvander(dx, CURVE_DEGREE)
     for _ in range(3):
         coef, *_ = np.linalg.lstsq(A[used], z[used], rcond=None)
         res = z - A @ coef

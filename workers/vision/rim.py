@@ -15,7 +15,7 @@ from workers.vision.edges import (
     SATURATION_DN, derivative, refine_clipped_edges, sample_bilinear, sample_coarse, strongest_edges,
 )
 from workers.vision.geometry import Camera
-from workers.vision.hub import HubEstimate
+from workers.vision.hub import HubEstimate, plane_radius_range_mm
 from workers.vision.result import Rejected
 
 N_ANGLES = 1440  # about one profile per edge pixel on a 17-inch rim at 1.1 m
@@ -152,8 +152,7 @@ def _locate_circle(grey, camera, centre_xz, radius, rim_radius_mm):
     )
     d = derivative(profiles, step, max(0.9 * mm_per_px, step))
     row_ok = valid.all(axis=1)[:, None]
-    d_cam = abs(camera.centre_world[1])
-    r_range = (rim_radius_mm * d_cam / (d_cam + 40.0), rim_radius_mm * d_cam / (d_cam - 40.0))
+    r_range = plane_radius_range_mm(camera, rim_radius_mm)
     found = {}
     for polarity in (-1.0, 1.0):
         ranked, strength = _edge_candidates(polarity * d, valid)
@@ -306,7 +305,6 @@ def fit_rim(grey: np.ndarray, camera: Camera, estimate: HubEstimate, rim_radius_
     centre_plane = np.array([centre[0], 0.0, centre[1]])
     centre_world = C + scale * (centre_plane - C)
     plane_y = float(C[1] * (1.0 - scale))
-    width_px = blur_px
     # a blurred step of height C has a peak slope C / (sqrt(2 pi) sigma), sigma the edge's blur
     # combined with the derivative's own smoothing
     smoothed_sigma_mm = mm_per_px * np.hypot(blur_px, EDGE_SMOOTHING_PX)
@@ -319,7 +317,7 @@ def fit_rim(grey: np.ndarray, camera: Camera, estimate: HubEstimate, rim_radius_
         residual_mm=residual,
         radius_sigma_mm=float(radius_sigma),
         inlier_fraction=float(fraction),
-        edge_width_px=width_px,
+        edge_width_px=blur_px,
         contrast=contrast,
         polarity=polarity,
         edge_points_plane=pts[inlier],
