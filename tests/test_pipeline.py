@@ -162,3 +162,60 @@ def test_rim_edge_blur_follows_the_optics(seed, code):
         rim = fit_rim(grey, camera, ClassicalHubLocaliser().locate(grey, camera, prepared.view, radius), radius)
         # the optics' Gaussian widened by the pixel's own width (a box, variance 1/12 px^2)
         assert rim.edge_width_px == pytest.approx(np.hypot(blur_px, np.sqrt(1 / 12)), abs=0.12)
+
+
+@pytest.mark.parametrize("seed, code", [(3, "C"), (11, "E")])
+def test_level_blur_is_the_optics_even_on_a_moving_car(seed, code):
+    """A clipped lip is placed from the blur across level edges: the car's motion smears along
+    them, so it must leave that blur alone, while it widens the rim's mean profile."""
+    camera = default_station().cameras["FL"]
+    prepared = prepare_camera(camera)
+    car = sample_car(MODELS[code], "FL", camera, "field", np.random.default_rng(seed))
+    radius = MODELS[code].rim_diameter_mm / 2
+    for blur_px in (0.6, 1.2):
+        rims = []
+        for speed in (0.0, 1.0):
+            frame_car = dataclasses.replace(car, blur_sigma_px=blur_px, speed_m_s=speed, dust_mg_m3=0.0, lux=1000.0)
+            image, _ = render_frame(camera, MODELS[code], frame_car, np.random.default_rng(2))
+            grey = to_grey(image)
+            rims.append(fit_rim(grey, camera, ClassicalHubLocaliser().locate(grey, camera, prepared.view, radius),
+                                radius))
+        still, moving = rims
+        assert moving.level_blur_px == pytest.approx(still.level_blur_px, abs=0.07)
+        assert moving.edge_width_px > still.edge_width_px + 0.15  # the mean profile sees the smear
+        # the optics' Gaussian widened by the pixel's own width (a box, variance 1/12 px^2)
+        assert still.level_blur_px == pytest.approx(np.hypot(blur_px, np.sqrt(1 / 12)), abs=0.12)
+
+
+@pytest.mark.parametrize("seed, code, position", [(4, "D", "FL"), (8, "B", "RR"), (21, "G", "RL")])
+def test_an_overexposed_white_lip_is_placed_from_its_foot(seed, code, position):
+    """A white panel at 2800 lux clips: only the foot of the lip's rise is seen. Fitted on
+    samples interpolated between pixels, that foot put these lips 0.32-0.51 mm into the wheel
+    well; fitted on the pixels, with the step's height shared along the lip, 0.18-0.22 mm."""
+    from sim.scene import PAINTS
+
+    camera = default_station().cameras[position]
+    prepared = prepare_camera(camera)
+    car = sample_car(MODELS[code], position, camera, "field", np.random.default_rng(seed))
+    white = dataclasses.replace(car, paint_name="white", paint_rgb=PAINTS["white"][0], paint_metallic=0.0,
+                                lux=2800.0, dust_mg_m3=0.0, speed_m_s=0.0)
+    image, _ = render_frame(camera, MODELS[code], white, np.random.default_rng(3))
+    result = measure_frame(image, prepared, MODELS[code], position)
+    assert result.ok, result.reason
+    assert abs(result.arch_height_raw_mm - white.arch_height_mm) <= 0.25
+
+
+def test_a_black_steel_wheel_ends_at_its_lit_ridge():
+    """A black steel rim's flange is dark but for a lit ridge at its edge: the strongest circular
+    edge is the ridge's inner side, 5 mm inside the rim, and a wheel plane fitted to it lies 25 mm
+    off (the frame was rejected as hub_unexpected_position). The rim ends at the ridge's outer,
+    falling side, where the tyre begins."""
+    camera = default_station().cameras["RR"]
+    car = sample_car(MODELS["D"], "RR", camera, "field", np.random.default_rng(0))
+    assert (car.rim_style, car.rim_finish) == ("steel_hubcap", "black")
+    car = dataclasses.replace(car, lux=2500.0, dust_mg_m3=0.0, speed_m_s=0.0)
+    image, truth = render_frame(camera, MODELS["D"], car, np.random.default_rng(5))
+    result = measure_frame(image, prepare_camera(camera), MODELS["D"], "RR")
+    assert result.ok, result.reason
+    assert result.rim_radius_px == pytest.approx(truth["rim_radius_px"], abs=0.05)
+    assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.25

@@ -94,51 +94,154 @@ def strongest_edges(
 
 
 SATURATION_DN = 250.0  # a sample at or above this may be clipped by the sensor
+JOINT_FIT_PIXELS = 4000  # at most, for a clipped edge's smooth height (see clipped_edge_offsets)
 
 
-def _fit_clipped_rows(s, profiles, s0, polarity, dark, sigma, usable, iterations=8):
-    """Gauss-Newton for I = dark + A * Phi(p (s - s0) / sigma) per row, on usable samples only."""
+def blurred_step(u: np.ndarray, sigma: float) -> tuple[np.ndarray, np.ndarray]:
+    """A unit step blurred by a Gaussian of sigma, at distances u from it: (response, its
+    derivative in u)."""
     from scipy.special import ndtr
 
-    A = np.maximum(2.0 * (np.nanmax(np.where(usable, profiles, np.nan), axis=1) - dark), 1.0)
-    s0 = s0.copy()
-    sq2pi = np.sqrt(2.0 * np.pi)
-    for _ in range(iterations):
-        u = polarity * (s[None, :] - s0[:, None]) / sigma
-        Phi = ndtr(u)
-        phi = np.exp(-0.5 * u * u) / sq2pi
-        r = np.where(usable, profiles - dark[:, None] - A[:, None] * Phi, 0.0)
-        jA = np.where(usable, Phi, 0.0)
-        js = np.where(usable, -A[:, None] * phi * polarity / sigma, 0.0)
-        a11, a12, a22 = (jA * jA).sum(1), (jA * js).sum(1), (js * js).sum(1)
-        b1, b2 = (jA * r).sum(1), (js * r).sum(1)
-        det = a11 * a22 - a12 * a12
-        ok = det > 1e-9
-        dA = np.where(ok, (a22 * b1 - a12 * b2) / np.where(ok, det, 1.0), 0.0)
-        ds = np.where(ok, (a11 * b2 - a12 * b1) / np.where(ok, det, 1.0), 0.0)
-        A = np.clip(A + dA, 1.0, 20.0 * 255.0)
-        s0 = s0 + np.clip(ds, -sigma, sigma)
-    u = polarity * (s[None, :] - s0[:, None]) / sigma
-    resid = np.where(usable, profiles - dark[:, None] - A[:, None] * ndtr(u), 0.0)
-    return s0, (resid**2).sum(1)
+    z = u / sigma
+    return ndtr(z), np.exp(-0.5 * z * z) / (np.sqrt(2.0 * np.pi) * sigma)
 
 
-def refine_clipped_edges(s: np.ndarray, profiles: np.ndarray, positions: np.ndarray, polarity: float,
-                         dark: np.ndarray, sigma_candidates: np.ndarray) -> tuple[np.ndarray, float]:
-    """Edge positions on rows whose bright side is clipped, from a blurred-step model.
+def fit_clipped_step(across: np.ndarray, values: np.ndarray, dark: np.ndarray, sigma: float, polarity: float,
+                     edge_basis: np.ndarray, edge_start: np.ndarray, amp_basis: np.ndarray | None = None,
+                     log_amp: np.ndarray | None = None, iterations: int = 12
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A blurred step whose bright side clips, fitted on scattered pixels.
 
-    A clipped step's steepest point slides towards the dark side, so the derivative peak is
-    biased there; the unclipped samples of the rise still pin the step once the blur is known.
-    The blur is shared by all rows and chosen by least total residual. Returns (positions, sigma).
+    Each pixel k lies at `across` (its coordinate across the edge) and reads
+        I_k = dark_k + A_k * Phi(polarity * (across_k - edge_k) / sigma),
+        edge_k = edge_basis[k] @ c,   log A_k = amp_basis[k] @ a   (or the fixed log_amp[k]).
+    Only samples below SATURATION_DN count. Fitted on pixel centres, not on samples interpolated
+    between them: between two pixels a straight line lies above the convex foot of the rise,
+    which moves a fitted step by up to half a pixel into the dark side. One pixel's foot does not
+    pin both a step's height and its place, so the height is shared by many pixels through
+    `amp_basis` (smooth along the edge); with the height fixed, each edge needs only its own.
+    Levenberg-Marquardt with Huber weights (a speck, a glint). Returns (c, a, log_amp per pixel).
     """
-    usable = np.isfinite(profiles) & (profiles < SATURATION_DN)
-    # one window for every candidate blur, so their residuals compare
-    window = np.abs(s[None, :] - positions[:, None]) <= 3.5 * float(np.max(sigma_candidates)) + 0.5
-    best = None
-    for sigma in sigma_candidates:
-        fit_s0, cost = _fit_clipped_rows(s, np.where(np.isfinite(profiles), profiles, 0.0), positions, polarity,
-                                         dark, sigma, usable & window)
-        total = float(np.median(cost))
-        if best is None or total < best[0]:
-            best = (total, fit_s0, float(sigma))
-    return best[1], best[2]
+    usable = np.isfinite(values) & np.isfinite(dark) & (values < SATURATION_DN)
+    across, values, dark = across[usable], values[usable], dark[usable]
+    edge_basis = edge_basis[usable]
+    n_edge = edge_basis.shape[1]
+    fit_amp = amp_basis is not None
+    if fit_amp:
+        amp_basis = amp_basis[usable]
+        start = np.log(max(2.0 * (SATURATION_DN - float(np.median(dark))), 1.0))
+        a = np.linalg.lstsq(amp_basis, np.full(len(values), start), rcond=None)[0]
+    else:
+        fixed = np.asarray(log_amp)[usable]
+        a = np.zeros(0)
+    c = np.asarray(edge_start, float).copy()
+
+    def model(c_, a_):
+        log_A = amp_basis @ a_ if fit_amp else fixed
+        response, slope = blurred_step(polarity * (across - edge_basis @ c_), sigma)
+        return log_A, slope, np.exp(log_A) * response
+
+    log_A, slope, step = model(c, a)
+    r = values - dark - step
+    damping = 1e-3
+    ridge = 1e-9 * (1.0 + float(np.max(np.abs(values), initial=0.0))) ** 2
+    for _ in range(iterations):
+        scale = 1.4826 * np.median(np.abs(r)) + 0.5
+        w = np.minimum(1.0, 2.0 * scale / np.maximum(np.abs(r), 1e-9))  # Huber at 2 scales
+        j_edge = (-np.exp(log_A) * slope * polarity)[:, None] * edge_basis
+        J = np.hstack([j_edge, step[:, None] * amp_basis]) if fit_amp else j_edge
+        JW = J * w[:, None]
+        normal = JW.T @ J
+        grad = JW.T @ r
+        cost = float(np.sum(w * r * r))
+        for _ in range(8):
+            # the ridge keeps an edge with no usable pixel (a line fully clipped) at its start
+            delta = np.linalg.solve(normal + np.diag(damping * np.diag(normal) + ridge), grad)
+            c_try, a_try = c + delta[:n_edge], a + delta[n_edge:]
+            log_try, slope_try, step_try = model(c_try, a_try)
+            r_try = values - dark - step_try
+            cost_try = float(np.sum(w * r_try * r_try))
+            if cost_try <= cost:
+                c, a, log_A, slope, step, r = c_try, a_try, log_try, slope_try, step_try, r_try
+                damping = max(damping * 0.3, 1e-7)
+                break
+            damping *= 10.0
+        else:
+            break  # no step lowers the cost: converged
+        if cost - cost_try <= 1e-6 * cost:
+            break
+    out = np.full(usable.shape, np.nan)
+    out[usable] = log_A
+    return c, a, out
+
+
+def pixels_near_curve(grey: np.ndarray, curve_u: np.ndarray, curve_v: np.ndarray, curve_t: np.ndarray,
+                      reach_px: float, by_rows: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The pixels within reach_px of an image curve that crosses each column once (each row,
+    `by_rows`), given as points (curve_u, curve_v) with a parameter curve_t along it: each pixel's
+    grey level, its signed distance from the curve (px; positive towards larger v, or larger u
+    `by_rows`) and the curve's parameter at its column (row). Pixels, not samples between them:
+    see fit_clipped_step."""
+    along, across = (curve_v, curve_u) if by_rows else (curve_u, curve_v)
+    order = np.argsort(along)
+    along, across, t = along[order], across[order], curve_t[order]
+    lines = np.arange(int(np.ceil(along[0])), int(np.floor(along[-1])) + 1)
+    edge = np.interp(lines, along, across)
+    slope = np.interp(lines, along, np.gradient(across, along))
+    offsets = np.arange(-int(reach_px) - 1, int(reach_px) + 2)
+    cross = np.floor(edge)[:, None] + offsets[None, :]
+    distance = (cross - edge[:, None]) / np.sqrt(1.0 + slope[:, None] ** 2)
+    line = np.broadcast_to(lines[:, None], cross.shape)
+    u, v = (cross, line) if by_rows else (line, cross)
+    h, w = grey.shape
+    ok = (np.abs(distance) <= reach_px) & (u >= 0) & (u < w) & (v >= 0) & (v < h)
+    values = grey[v[ok].astype(np.intp), u[ok].astype(np.intp)].astype(np.float64)
+    return values, distance[ok], np.broadcast_to(np.interp(lines, along, t)[:, None], cross.shape)[ok]
+
+
+def clipped_bin_offsets(across: np.ndarray, values: np.ndarray, dark: np.ndarray, log_amp: np.ndarray, sigma: float,
+                        polarity: float, bins: np.ndarray, n_bins: int, iterations: int = 10) -> np.ndarray:
+    """Per bin, the place of a clipped step whose height is known (log_amp per pixel): the model of
+    fit_clipped_step with one edge per bin, each its own one-parameter Gauss-Newton. NaN where a
+    bin has fewer than two usable pixels."""
+    usable = np.isfinite(values) & np.isfinite(dark) & np.isfinite(log_amp) & (values < SATURATION_DN)
+    across, values, dark, amp, bins = across[usable], values[usable], dark[usable], np.exp(log_amp[usable]), bins[usable]
+    offset = np.zeros(n_bins)
+    for _ in range(iterations):
+        response, slope = blurred_step(polarity * (across - offset[bins]), sigma)
+        r = values - dark - amp * response
+        j = -amp * slope * polarity
+        jj = np.bincount(bins, j * j, n_bins)
+        step = np.divide(np.bincount(bins, j * r, n_bins), jj, out=np.zeros(n_bins), where=jj > 0)
+        offset += np.clip(step, -sigma, sigma)
+        if np.max(np.abs(step), initial=0.0) < 1e-4:
+            break
+    counts = np.bincount(bins, minlength=n_bins)
+    return np.where(counts >= 2, offset, np.nan)
+
+
+def clipped_edge_offsets(across: np.ndarray, values: np.ndarray, dark: np.ndarray, bins: np.ndarray, n_bins: int,
+                         sigma: float, polarity: float, shape_basis: np.ndarray, amp_basis: np.ndarray) -> np.ndarray:
+    """Where an edge whose bright side clips lies, per bin along it, from its pixels.
+
+    across: each pixel's coordinate across the expected edge (px, rising towards the bright side
+    for polarity +1); bins: the bin along the edge each pixel falls in; dark: the dark side's
+    level at each pixel. The step's height is fitted smoothly along the edge (amp_basis, for log
+    height) together with a smooth correction to the edge (shape_basis), on all bins' pixels at
+    once; then each bin's edge with that height (see fit_clipped_step). Only the rise's foot is
+    used: beyond a bin's first clipped pixel lies whatever the bright side holds (a band's top,
+    the flange's inner edge), whose own fall would pass for a lower step. Returns offsets (px)
+    from the expected edge, NaN where a bin has too little to go on.
+    """
+    toward_bright = polarity * across
+    clipped = values >= SATURATION_DN
+    first_clipped = np.full(n_bins, np.inf)
+    np.minimum.at(first_clipped, bins[clipped], toward_bright[clipped])
+    foot = toward_bright <= first_clipped[bins] + 1e-9
+    across, values, dark, bins = across[foot], values[foot], dark[foot], bins[foot]
+    shape_basis, amp_basis = shape_basis[foot], amp_basis[foot]
+    # the smooth height needs a few thousand pixels, not every one of a rim's tens of thousands
+    joint = slice(None, None, max(1, -(-len(values) // JOINT_FIT_PIXELS)))
+    _, a, _ = fit_clipped_step(across[joint], values[joint], dark[joint], sigma, polarity, shape_basis[joint],
+                               np.zeros(shape_basis.shape[1]), amp_basis=amp_basis[joint])
+    return clipped_bin_offsets(across, values, dark, amp_basis @ a, sigma, polarity, bins, n_bins)

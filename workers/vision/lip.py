@@ -20,7 +20,7 @@ from scipy.ndimage import gaussian_filter1d
 from scipy.special import ndtr
 
 from workers.vision.edges import (
-    SATURATION_DN, derivative, peak_subsample, refine_clipped_edges, sample_bilinear, sample_coarse,
+    SATURATION_DN, clipped_edge_offsets, derivative, peak_subsample, pixels_near_curve, sample_bilinear, sample_coarse,
 )
 from workers.vision.geometry import Camera
 from workers.vision.result import Rejected
@@ -35,6 +35,7 @@ SPAN_AGREEMENT_SE = 3.0  # the two heights agree within this many standard error
 SPAN_DISAGREEMENT_SE = 7.0  # disagree beyond this; in between the wide height fades out (see _wider_curve)
 LINE_CORRELATION_GAIN = 1.2  # neighbouring lines share pixels (lag-one correlation ~0.2): sqrt(1 + 2 * 0.2)
 CURVE_DEGREE = 2  # of the polynomial through the line edges
+CLIPPED_AMP_DEGREE = 2  # of the polynomial for a clipped rise's height along the lip (its light varies smoothly)
 SEARCH_ABOVE_NOMINAL_MM = 150.0
 SEARCH_START_ABOVE_RIM_MM = 15.0
 TYRE_TOP_MARGIN_MM = 5.0
@@ -68,7 +69,7 @@ def _sample_lines(grey, camera, xs, lip_y, z_grid, coarse=False):
 
 def find_lip(
     grey: np.ndarray, camera: Camera, hub_world: np.ndarray, plane_y_mm: float, rim_radius_mm: float,
-    lip_offset_mm: float, nominal_mm: float, blur_px: float = 1.0,
+    lip_offset_mm: float, nominal_mm: float, blur_px: float = 1.0, level_blur_px: float | None = None,
 ) -> LipEdge:
     lip_y = plane_y_mm + camera.outboard_sign * lip_offset_mm
     x_hub = float(hub_world[0])
@@ -139,7 +140,7 @@ def find_lip(
     wide = None
     if _bright_side_clipped(zs, central, height):
         height, residual, used, coef, ok, z_lines = _refit_clipped(
-            grey, camera, xs, x_hub, lip_y, coef, blur_px * mm_per_px
+            grey, camera, xs, x_hub, lip_y, coef, blur_px if level_blur_px is None else level_blur_px, mm_per_px
         )
     elif model_stands:
         wide = _wider_span(grey, camera, xs, x_hub, lip_y, rise, passes[-1][1], by_model)
@@ -257,24 +258,38 @@ def _height_variance(dx: np.ndarray) -> float:
     return float(np.linalg.inv(A.T @ A)[0, 0])
 
 
-def _refit_clipped(grey, camera, xs, x_hub, lip_y, coef, sigma_mm):
-    """Per-line lip edges from a clipped blurred-step model (blur from the rim), then the curve."""
+def _refit_clipped(grey, camera, xs, x_hub, lip_y, coef, blur_px, mm_per_px):
+    """Per-line lip edges where the panel clips, from a blurred-step model fitted on the pixels
+    themselves (see fit_clipped_step), then the curve.
+
+    Only the foot of a clipped rise is seen, a pixel or two per line, which cannot fix both the
+    rise's height and its place: the height is fitted smoothly along the lip on every line's
+    pixels at once (with a curve for the edge), then each line's edge with that height.
+    """
+    sigma_mm = blur_px * mm_per_px
     dx = xs - x_hub
     expected = _curve(coef, dx)
-    offsets = np.arange(-4.0, 3.0 + STEP_MM / 2, STEP_MM)
-    line_profiles, _ = _sample_lines(grey, camera, xs, lip_y, expected[:, None] + offsets[None, :])
-    # the well's level just below the rise (it may brighten towards the lip)
-    below = (offsets < -2.0) & (offsets > -2.0 - 4.0 * sigma_mm)
-    dark = np.nanmedian(np.where(below[None, :], line_profiles, np.nan), axis=1)
-    near = np.abs(offsets) <= 2.0 + 2.5 * sigma_mm
-    profiles = np.where(near[None, :], line_profiles, np.nan)
-    fitted, _ = refine_clipped_edges(offsets, profiles, np.zeros(len(xs)), 1.0, dark, np.array([sigma_mm]))
-    z_lines = expected + fitted
-    ok = np.isfinite(z_lines) & np.isfinite(dark)
+    # the well's level just below the rise, per line (it may brighten towards the lip)
+    below = np.arange(-2.0 - 4.0 * sigma_mm, -2.0, STEP_MM)
+    well, _ = _sample_lines(grey, camera, xs, lip_y, expected[:, None] + below[None, :])
+    dark_lines = np.nanmedian(well, axis=1)
+    reach_px = (2.0 + 2.5 * sigma_mm) / mm_per_px
+    curve_u, curve_v = camera.project_xz(xs, expected, lip_y)
+    above_v = camera.project_xz(xs[:1], expected[:1] + 1.0, lip_y)[1][0]
+    values, distance, pixel_x = pixels_near_curve(grey, curve_u, curve_v, xs, reach_px)
+    up = -1.0 if above_v < curve_v[0] else 1.0  # the panel, the bright side, is up the lip plane
+    line = np.clip(np.rint((pixel_x - xs[0]) / (xs[1] - xs[0])).astype(np.intp), 0, len(xs) - 1)
+    pixel_dx = pixel_x - x_hub
+    offsets = clipped_edge_offsets(up * distance, values, dark_lines[line], line, len(xs), blur_px, 1.0,
+                                   np.polynomial.polynomial.polyvander(pixel_dx, CURVE_DEGREE),
+                                   np.polynomial.polynomial.polyvander(pixel_dx / TRACK_HALF_SPAN_MM, CLIPPED_AMP_DEGREE))
+    # offsets are across the imaged curve; up the line they are longer where the curve slopes
+    z_lines = expected + offsets * mm_per_px * np.hypot(1.0, np.gradient(curve_v, curve_u))
+    ok = np.isfinite(z_lines)
     if ok.sum() < 5:
         raise Rejected("saturated", "the lip is clipped on too many lines to locate")
-    height, residual, used, coef = _fit_height(dx[ok], z_lines[ok])
-    return height, residual, used, coef, ok, z_lines
+    height, residual, used, coef_fit = _fit_height(dx[ok], z_lines[ok])
+    return height, residual, used, coef_fit, ok, z_lines
 
 
 def _choose_lip(

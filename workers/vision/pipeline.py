@@ -111,7 +111,8 @@ def measure_frame(
         nominal = model.nominal_mm.get(position)
         if nominal is None:
             raise Rejected("lip_not_found", f"recipe {model.code} has no nominal height for {position}")
-        lip = find_lip(grey, camera, hub, rim.plane_y_mm, rim_radius, model.lip_offset_mm, nominal, rim.edge_width_px)
+        lip = find_lip(grey, camera, hub, rim.plane_y_mm, rim_radius, model.lip_offset_mm, nominal, rim.edge_width_px,
+                       rim.level_blur_px)
         lap("lip")
         if abs(lip.height_mm - nominal) > MAX_DEVIATION_MM:
             # far beyond any spring or load scatter: more likely a wrong edge (cladding, a crease)

@@ -12,7 +12,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from workers.vision.edges import (
-    SATURATION_DN, derivative, refine_clipped_edges, sample_bilinear, sample_coarse, strongest_edges,
+    SATURATION_DN, clipped_edge_offsets, derivative, pixels_near_curve, sample_bilinear, sample_coarse,
+    strongest_edges,
 )
 from workers.vision.geometry import Camera
 from workers.vision.hub import HubEstimate, plane_radius_range_mm
@@ -22,6 +23,15 @@ N_ANGLES = 1440  # about one profile per edge pixel on a 17-inch rim at 1.1 m
 STEP_MM = 0.2
 MAX_EDGE_RESIDUAL_MM = 1.5
 MAX_RADIUS_SIGMA_MM = 0.06
+RIDGE_MIN_MM, RIDGE_MAX_MM = 0.5, 10.0  # a dark rim's lit flange ridge: its outer edge this far outside its inner one
+RIDGE_AGREEMENT_MM = 1.0
+RIDGE_MIN_SHARE = 0.5  # of the angles whose strongest falling edge agrees (chance: about 0.2)
+LEVEL_SECTOR_DEG = 30.0  # the rim's top and bottom, where its edge runs within this of level
+LEVEL_BIN_DEG = 6.0  # each bin has its own step height, all share the blur
+CLIPPED_RIM_HARMONICS = 8  # of the clipped rim's step height around the circle (the light falls off smoothly)
+LEVEL_BLUR_REACH_BLURS = 2.5  # pixels within this many blurs of the edge (and one more pixel)
+LEVEL_MIN_BINS = 3  # unclipped bins needed to fit the level blur; fewer: the mean profile's blur
+LEVEL_MIN_DARK_PIXELS = 10  # a bin's dark level is the mean of at least these
 EDGE_SMOOTHING_PX = 0.9  # the edge derivative's Gaussian; wider is less noisy but the flange's ridge pulls it
 
 
@@ -35,6 +45,7 @@ class RimCircle:
     radius_sigma_mm: float  # standard error of the fitted radius
     inlier_fraction: float
     edge_width_px: float  # blur of the rim edge (Gaussian sigma), px
+    level_blur_px: float  # blur across the edge where it runs level (top, bottom), on the pixels themselves
     contrast: float  # median grey step across the edge
     polarity: float  # -1: rim brighter than tyre
     edge_points_plane: np.ndarray  # (N, 2) inlier edge points (X, Z) on Y = 0
@@ -169,11 +180,44 @@ def _locate_circle(grey, camera, centre_xz, radius, rim_radius_mm):
         return None
     # interfaces.md's rim is brighter than the tyre; the other polarity must be clearly better
     if -1.0 in found and (1.0 not in found or found[-1.0][2] >= 0.8 * found[1.0][2]):
-        polarity = -1.0
-    else:
-        polarity = 1.0
-    centre, rad, _ = found[polarity]
-    return centre, rad, polarity
+        centre, rad, _ = found[-1.0]
+        return centre, rad, -1.0
+    centre, rad, _ = found[1.0]
+    ridge_radius = _ridge_edge(grey, camera, centre, rad)
+    if ridge_radius is not None and ridge_radius <= r_range[1]:
+        return centre, ridge_radius, -1.0
+    return centre, rad, 1.0
+
+
+def _ridge_edge(grey, camera, centre, radius):
+    """A dark rim's flange ridge: the rising edge found (the dark face to the lit ridge) may have
+    a concentric falling edge a few mm outside it (the ridge to the tyre), fainter but on most of
+    the circle. The rim ends where the tyre begins, at that falling edge: its radius or None.
+
+    With the centre known this is a one-dimensional search: the radius at which most angles'
+    strongest falling edge in the annulus agree.
+    """
+    step = 0.4
+    half = 0.5 * (RIDGE_MAX_MM - RIDGE_MIN_MM)
+    profiles, valid, mm_per_px, _, radii = _polar_profiles(grey, camera, centre, radius + RIDGE_MIN_MM + half,
+                                                           half + 2.0, n_angles=360, step=step, coarse=True)
+    falling = -derivative(profiles, step, max(0.9 * mm_per_px, step))
+    inside = (radii >= radius + RIDGE_MIN_MM) & (radii <= radius + RIDGE_MAX_MM)
+    rows = valid.all(axis=1)
+    if rows.sum() < 90:
+        return None
+    edge_r = radii[inside][np.argmax(falling[rows][:, inside], axis=1)]
+    edge_strength = np.max(falling[rows][:, inside], axis=1)
+    edge_r = edge_r[edge_strength > 0]
+    if edge_r.size < 90:
+        return None
+    grid = np.arange(radius + RIDGE_MIN_MM, radius + RIDGE_MAX_MM + 1e-9, 0.1)
+    near = np.abs(edge_r[None, :] - grid[:, None]) <= RIDGE_AGREEMENT_MM
+    share = near.sum(axis=1) / rows.sum()
+    best = int(np.argmax(share))
+    if share[best] < RIDGE_MIN_SHARE:
+        return None
+    return float(np.median(edge_r[near[best]]))
 
 
 def _refine_circle(grey, camera, centre, radius, polarity, half_window, n_angles=N_ANGLES, coarse=False):
@@ -213,7 +257,7 @@ def _edge_blur_and_clipping(grey, camera, centre, radius, polarity) -> tuple[flo
     if not rows.any():
         return float("inf"), 0.0
     offsets = radii - radius
-    bright_side = (polarity * offsets > -3.0) & (polarity * offsets < -0.8)
+    bright_side = (polarity * offsets > 0.8) & (polarity * offsets < 3.0)  # polarity -1: the rim, inside
     clipped = float((profiles[rows][:, bright_side].max(axis=1) >= SATURATION_DN).mean())
     mean = profiles[rows].mean(axis=0)
     d = polarity * derivative(mean[None, :], step, smooth)[0]
@@ -234,26 +278,77 @@ def _edge_blur_and_clipping(grey, camera, centre, radius, polarity) -> tuple[flo
     return float(np.sqrt(max(sigma_mm**2 - smooth**2, 0.0))) / mm_per_px, clipped
 
 
-def _refit_clipped_rim(grey, camera, centre, radius, polarity, sigma_mm):
-    """Where the rim's bright side clips at 255, refit those edges with a blurred-step model.
+def _level_edge_blur(grey, camera, centre, radius, polarity, blur_px) -> float:
+    """Blur (Gaussian sigma, px) across the rim edge where it runs level in the image, at its top
+    and bottom: the blur the lip's level edge has too. Motion smears along the level edges, not
+    across them, and the blur is fitted on the pixels themselves, so it is neither widened by
+    sampling between pixels nor by a car moving. The step I = dark + A * Phi(+-d / sigma) at
+    each pixel's distance d from the imaged circle, with its own height A in each bin of angle
+    (in closed form for a given sigma) and one sigma for all. Bins whose bright side clips are
+    left out (a clipped step's foot cannot fix its blur as well as its height); without enough
+    others, the mean profile's blur it is."""
+    from scipy.optimize import minimize_scalar
+    from scipy.special import ndtr
 
-    Returns (centre, radius, inlier, points), or None if too few edges remain. The blur comes
-    from the mean radial profile, which the unclipped part of the rim dominates.
+    reach_px = LEVEL_BLUR_REACH_BLURS * blur_px + 1.0
+    across, values, bins = [], [], []
+    for k, middle in enumerate((0.5 * np.pi, 1.5 * np.pi)):  # Z up: the top, then the bottom
+        angles = middle + np.radians(np.linspace(-LEVEL_SECTOR_DEG, LEVEL_SECTOR_DEG, 241))
+        grey_levels, distance, angle = pixels_near_curve(grey, *_imaged_circle(camera, centre, radius, angles),
+                                                         angles, reach_px)
+        across.append(distance * _outward_sign(camera, centre, radius, middle, by_rows=False))
+        values.append(grey_levels)
+        bins.append(2 * np.floor((angle - angles[0]) / np.radians(LEVEL_BIN_DEG)).astype(np.intp) + k)
+    across, values, bins = np.concatenate(across), np.concatenate(values), np.concatenate(bins)
+    n_bins = int(bins.max(initial=-1)) + 1
+    clipped_bins = np.bincount(bins[values >= SATURATION_DN], minlength=n_bins) > 0
+    dark_side = polarity * across < -LEVEL_BLUR_REACH_BLURS * blur_px  # polarity -1: the tyre, outside
+    counts = np.bincount(bins[dark_side], minlength=n_bins)
+    dark = np.bincount(bins[dark_side], values[dark_side], n_bins) / np.maximum(counts, 1)
+    good_bins = (counts >= LEVEL_MIN_DARK_PIXELS) & ~clipped_bins
+    if good_bins.sum() < LEVEL_MIN_BINS:
+        return blur_px
+    good = good_bins[bins]
+    toward_bright, rise, bins = polarity * across[good], values[good] - dark[bins[good]], bins[good]
+
+    def cost(log_sigma):
+        step = ndtr(toward_bright / np.exp(log_sigma))
+        height = np.bincount(bins, step * rise, n_bins) / np.maximum(np.bincount(bins, step * step, n_bins), 1e-12)
+        return float(np.sum((rise - height[bins] * step) ** 2))
+
+    # between the mean profile's blur (widened by sampling and any motion) and well below it
+    bounds = (np.log(0.4 * blur_px), np.log(1.25 * blur_px))
+    best = minimize_scalar(cost, bounds=bounds, method="bounded", options={"xatol": 4e-3})
+    return float(np.exp(best.x))
+
+
+def _refit_clipped_rim(grey, camera, centre, radius, polarity, blur_px, mm_per_px):
+    """Where the rim's bright side clips at 255, those angles' edges from a blurred-step model
+    fitted on the pixels themselves (see clipped_edge_offsets); the other angles keep their
+    derivative peak. A clipped step's steepest point slides towards the dark side, by up to
+    half a pixel (+0.45 px on a machined rim at 2900 lux), and the wheel plane with it.
+
+    Returns (centre, radius, inlier, points), or None if too few edges remain.
     """
-    step = STEP_MM
     profiles, valid, _, angles, radii = _polar_profiles(grey, camera, centre, radius, 5.0)
     offsets = radii - radius
-    bright_side = (polarity * offsets > -3.0) & (polarity * offsets < -0.8)  # 0.8-3 mm on the rim's side
-    clipped = valid.all(axis=1) & (np.where(bright_side[None, :], profiles, 0.0).max(axis=1) >= SATURATION_DN)
-    dark_side = (polarity * offsets > 2.5)
-    dark = np.median(np.where(dark_side[None, :], profiles, np.nan)[clipped], axis=1)
-    rows = np.where(valid[clipped], profiles[clipped], np.nan)
-    fitted, _ = refine_clipped_edges(offsets, rows, np.zeros(int(clipped.sum())), -polarity, dark, np.array([sigma_mm]))
-    # the unclipped rows keep the derivative peak
-    edges = strongest_edges(profiles, step, 0.9 * sigma_mm, polarity, valid)
+    toward_bright = polarity * offsets  # polarity -1: the rim, inside, is the bright side
+    rows = valid.all(axis=1)
+    bright_side = (toward_bright > 0.8) & (toward_bright < 3.0)
+    clipped = rows & (np.where(bright_side[None, :], profiles, 0.0).max(axis=1) >= SATURATION_DN)
+    dark_side = toward_bright < -2.5
+    dark = np.where(rows, np.median(profiles[:, dark_side], axis=1), np.nan)
+    across, values, theta = _pixels_about_circle(grey, camera, centre, radius, 2.0 / mm_per_px + 2.5 * blur_px)
+    angle_bin = np.rint(theta / (2.0 * np.pi) * N_ANGLES).astype(np.intp) % N_ANGLES
+    shape = np.stack([np.ones_like(theta), np.cos(theta), np.sin(theta)], axis=1)  # radius and centre
+    harmonics = np.arange(1, CLIPPED_RIM_HARMONICS + 1)[None, :] * theta[:, None]
+    amplitude = np.hstack([np.ones((len(theta), 1)), np.cos(harmonics), np.sin(harmonics)])
+    fitted = clipped_edge_offsets(across, values, dark[angle_bin], angle_bin, N_ANGLES, blur_px, polarity, shape,
+                                  amplitude)
+    edges = strongest_edges(profiles, STEP_MM, EDGE_SMOOTHING_PX * mm_per_px, polarity, valid)
     r_edge = radii[0] + edges.position
-    r_edge[clipped] = radius + fitted
-    good = np.isfinite(r_edge) & valid.all(axis=1)
+    r_edge[clipped] = radius + fitted[clipped] * mm_per_px
+    good = np.isfinite(r_edge) & rows
     if good.sum() < N_ANGLES * 0.3:
         return None
     pts = np.stack([centre[0] + np.cos(angles) * r_edge, centre[1] + np.sin(angles) * r_edge], axis=1)
@@ -261,6 +356,33 @@ def _refit_clipped_rim(grey, camera, centre, radius, polarity, sigma_mm):
     inlier = np.zeros(N_ANGLES, bool)
     inlier[np.flatnonzero(good)[weights > 0.05]] = True
     return fit_centre, fit_radius, inlier, pts
+
+
+def _imaged_circle(camera, centre, radius, angles):
+    """The circle about centre (X, Z) on Y = 0 at the given angles, in pixels: (u, v)."""
+    return camera.project_xz(centre[0] + radius * np.cos(angles), centre[1] + radius * np.sin(angles), 0.0)
+
+
+def _outward_sign(camera, centre, radius, angle, by_rows):
+    """+1 where leaving the circle outwards at `angle` raises v (u, `by_rows`) in the image."""
+    inner = _imaged_circle(camera, centre, radius, np.array([angle]))
+    outer = _imaged_circle(camera, centre, radius + 1.0, np.array([angle]))
+    k = 0 if by_rows else 1
+    return 1.0 if outer[k][0] > inner[k][0] else -1.0
+
+
+def _pixels_about_circle(grey, camera, centre, radius, reach_px):
+    """The pixels within reach_px of the imaged circle, all round: (distance outwards in px,
+    grey level, angle on the wheel plane), in four quarters that each cross image columns (top,
+    bottom) or rows (the sides) once."""
+    parts = []
+    for middle, by_rows in ((0.0, True), (0.5 * np.pi, False), (np.pi, True), (1.5 * np.pi, False)):
+        angles = middle + np.linspace(-0.25 * np.pi, 0.25 * np.pi, 181)[:-1]  # [-45, 45) degrees
+        values, distance, angle = pixels_near_curve(grey, *_imaged_circle(camera, centre, radius, angles), angles,
+                                                    reach_px, by_rows=by_rows)
+        parts.append((distance * _outward_sign(camera, centre, radius, middle, by_rows), values,
+                      angle % (2.0 * np.pi)))
+    return tuple(np.concatenate(column) for column in zip(*parts))
 
 
 def fit_rim(grey: np.ndarray, camera: Camera, estimate: HubEstimate, rim_radius_mm: float) -> RimCircle:
@@ -277,8 +399,9 @@ def fit_rim(grey: np.ndarray, camera: Camera, estimate: HubEstimate, rim_radius_
             raise Rejected("rim_edge_incomplete", "rim edge lost on refinement")
         centre, rad, inlier, pts, edges, mm_per_px = fit
     blur_px, clipped_share = _edge_blur_and_clipping(grey, camera, centre, rad, polarity)
+    level_blur_px = _level_edge_blur(grey, camera, centre, rad, polarity, blur_px)
     if clipped_share >= 0.1:
-        clipped_fit = _refit_clipped_rim(grey, camera, centre, rad, polarity, blur_px * mm_per_px)
+        clipped_fit = _refit_clipped_rim(grey, camera, centre, rad, polarity, level_blur_px, mm_per_px)
         if clipped_fit is not None:
             centre, rad, inlier, pts = clipped_fit
     fraction = inlier.mean()
@@ -318,6 +441,7 @@ def fit_rim(grey: np.ndarray, camera: Camera, estimate: HubEstimate, rim_radius_
         radius_sigma_mm=float(radius_sigma),
         inlier_fraction=float(fraction),
         edge_width_px=blur_px,
+        level_blur_px=level_blur_px,
         contrast=contrast,
         polarity=polarity,
         edge_points_plane=pts[inlier],
