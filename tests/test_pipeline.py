@@ -219,3 +219,19 @@ def test_a_black_steel_wheel_ends_at_its_lit_ridge():
     assert result.ok, result.reason
     assert result.rim_radius_px == pytest.approx(truth["rim_radius_px"], abs=0.05)
     assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.25
+
+
+def test_a_faint_lip_under_a_bright_band_is_not_taken_for_the_band():
+    """A black car at 150 lux (extreme set, seed 9): a faint lip (33 grey levels) with its band's
+    much brighter top 3 mm above. The steepest point near the lip's step lay on the band top's
+    flank, and the curve followed the band's top: +3.06 mm. The lip's own peak is kept now; the
+    tracking cannot hold it on enough lines, and a rejection is the honest answer."""
+    from sim.dataset import frame_seeds
+
+    camera = default_station().cameras["FR"]
+    car_seed, noise_seed = frame_seeds(9, "extreme", "FR", "A", 1)
+    car = sample_car(MODELS["A"], "FR", camera, "extreme", np.random.default_rng(car_seed))
+    assert car.paint_name == "black" and car.lux < 200
+    image, _ = render_frame(camera, MODELS["A"], car, np.random.default_rng(noise_seed))
+    result = measure_frame(image, prepare_camera(camera), MODELS["A"], "FR")
+    assert not result.ok or abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.5

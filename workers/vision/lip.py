@@ -328,9 +328,11 @@ def _choose_lip(
     i = int(candidates[np.argmax(clear)])
     # the steepest point of this rise, not a shoulder at its foot (haze, a clipped top); only
     # within the blur's reach, a separate step further up (a narrow lip band's top) stays apart
+    # A peak, not any sample: the flank of a band's top a few mm up is steeper than a faint lip
+    # of its own and would carry the edge up to the band's top (+3 mm on a black car at 150 lux).
     reach = int(max(1.2 * blur_mm, 0.6) / STEP_MM)
-    lo, hi = max(i - reach, 0), min(i + reach + 1, n)
-    return float(zs[lo + int(np.argmax(d[lo:hi]))])
+    near = peaks[np.abs(peaks - i) <= reach]
+    return float(zs[near[np.argmax(d[near])]])
 
 
 def _step_design(z: np.ndarray, starts: np.ndarray, sigma: float) -> np.ndarray:
