@@ -224,8 +224,8 @@ def test_a_black_steel_wheel_ends_at_its_lit_ridge():
 def test_a_faint_lip_under_a_bright_band_is_not_taken_for_the_band():
     """A black car at 150 lux (extreme set, seed 9): a faint lip (33 grey levels) with its band's
     much brighter top 3 mm above. The steepest point near the lip's step lay on the band top's
-    flank, and the curve followed the band's top: +3.06 mm. The lip's own peak is kept now; the
-    tracking cannot hold it on enough lines, and a rejection is the honest answer."""
+    flank, and the curve followed the band's top: +3.06 mm. The lip's own derivative peak is kept
+    now; where the band's flank swallows it on most lines, the rise's two-step model is followed."""
     from sim.dataset import frame_seeds
 
     camera = default_station().cameras["FR"]
@@ -234,4 +234,21 @@ def test_a_faint_lip_under_a_bright_band_is_not_taken_for_the_band():
     assert car.paint_name == "black" and car.lux < 200
     image, _ = render_frame(camera, MODELS["A"], car, np.random.default_rng(noise_seed))
     result = measure_frame(image, prepare_camera(camera), MODELS["A"], "FR")
-    assert not result.ok or abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.5
+    assert result.ok, result.reason
+    assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.1
+
+
+def test_a_black_cars_lit_lip_band_is_contrast_enough():
+    """A black car in the lab set (seed 8, 655 lux): the lip is a narrow lit band on a panel as
+    dark as the well. Its step was read 2-5 mm above the edge, on the dark panel, and the frame
+    rejected as too faint (6.0 grey levels); read where the lip was chosen, it is measured."""
+    from sim.dataset import frame_seeds
+
+    camera = default_station().cameras["FL"]
+    car_seed, noise_seed = frame_seeds(8, "lab", "FL", "A", 0)
+    car = sample_car(MODELS["A"], "FL", camera, "lab", np.random.default_rng(car_seed))
+    image, _ = render_frame(camera, MODELS["A"], car, np.random.default_rng(noise_seed))
+    result = measure_frame(image, prepare_camera(camera), MODELS["A"], "FL")
+    assert result.ok, result.reason
+    assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.1
+    assert result.quality["lip_contrast"] >= 6.0

@@ -13,6 +13,7 @@ less noisy, but only where the arch is still a parabola that far out.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -30,6 +31,7 @@ SELECTION_SPACING_MM = 2.0
 SELECTION_HALF_LINES = 3  # the lip is chosen on lines at hub X +- 6 mm
 TRACK_SPACING_MM = 0.75
 TRACK_HALF_SPAN_MM = 55.0  # and measured on lines at hub X +- 55 mm
+TRACK_PASSES = ((12.0, 2.5), (25.0, 1.5), (TRACK_HALF_SPAN_MM, 1.2), (TRACK_HALF_SPAN_MM, 0.8))  # half span, window (mm)
 WIDE_HALF_SPAN_MM = 85.0  # or on lines out to +- 85 mm where they agree with the +- 55 mm curve
 SPAN_AGREEMENT_SE = 3.0  # the two heights agree within this many standard errors of their difference,
 SPAN_DISAGREEMENT_SE = 7.0  # disagree beyond this; in between the wide height fades out (see _wider_curve)
@@ -41,6 +43,8 @@ SEARCH_START_ABOVE_RIM_MM = 15.0
 TYRE_TOP_MARGIN_MM = 5.0
 LIP_BELOW_NOMINAL_MM = 50.0  # lower than this below the nominal is searched only above the tyre
 MIN_STEP_DN = 6.0  # smallest grey step accepted as a lip
+LEVEL_BELOW_MM = (2.0, 6.0)  # the well's level is read this far below an edge,
+LEVEL_ABOVE_MM = (1.2, 3.0)  # the lip's this far above it
 LOG_FLOOR_DN = 4.0  # keeps the noise of near-black pixels from dominating contrast ratios
 MIN_STEP_RATIO = 1.2  # the lip is at least this much brighter than the well below it
 MIN_LINE_SHARE = 0.4  # of the lines over the full span, the final curve must hold on this share
@@ -109,18 +113,17 @@ def find_lip(
     # expected edge wins (not the strongest: a lit roll or the light bar's glare may step up
     # again a few mm above the lip). Where the edge has no derivative peak of its own (the
     # foot of a band's larger rise), every pass fits the rise's step model per line instead.
-    coef = np.array([rise.z_edge])
-    # the span grows step by step: a curve fitted on a short span extrapolates its curvature badly
-    passes = ((12.0, 2.5), (25.0, 1.5), (TRACK_HALF_SPAN_MM, 1.2), (TRACK_HALF_SPAN_MM, 0.8))
-    for k, (half_span, window_mm) in enumerate(passes):
-        xs = x_hub + np.arange(-half_span, half_span + 0.5 * TRACK_SPACING_MM, TRACK_SPACING_MM)
-        expected = _curve(coef, xs - x_hub)
-        coarse = k < len(passes) - 1  # the last pass gives a height, the others a window
-        if rise.edge_hidden:
-            track = _track_by_model(grey, camera, xs, x_hub, lip_y, expected, rise, window_mm, coarse)
-        else:
-            track = _track_by_derivative(grey, camera, xs, x_hub, lip_y, expected, sigma_mm, window_mm, coarse)
-        height, residual, used, coef, ok, z_lines = track
+    try:
+        xs, expected, track = _follow(grey, camera, x_hub, lip_y, rise, sigma_mm)
+    except Rejected:
+        # a band's top close above a faint edge swallows the edge's own derivative peak on most
+        # lines: the two-step model of the rise, if the mean profile has one, is followed instead
+        band = _rise_model(zs, central, z_edge, blur_mm, hidden=False)
+        if rise.edge_hidden or band.band_gap_mm is None:
+            raise
+        rise = dataclasses.replace(band, edge_hidden=False)
+        xs, expected, track = _follow(grey, camera, x_hub, lip_y, rise, sigma_mm, by_model=True)
+    height, residual, used, coef, ok, z_lines = track
     # 3. The last pass once more by least squares on the samples (less noisy than a derivative
     # peak, a band's top modelled rather than left to pull the edge), with the rise's model
     # fitted again on all lines aligned on the curve so that its blur and band gap do not move
@@ -128,7 +131,7 @@ def find_lip(
     # rise: the derivative stands.
     rise = _aligned_rise_model(grey, camera, xs, lip_y, expected, rise, blur_mm)
     try:
-        by_model = _track_by_model(grey, camera, xs, x_hub, lip_y, expected, rise, passes[-1][1])
+        by_model = _track_by_model(grey, camera, xs, x_hub, lip_y, expected, rise, TRACK_PASSES[-1][1])
     except Rejected:
         by_model = None
     model_stands = by_model is not None and (rise.edge_hidden or abs(by_model[0] - height) <= MODEL_AGREEMENT_MM)
@@ -143,18 +146,20 @@ def find_lip(
             grey, camera, xs, x_hub, lip_y, coef, blur_px if level_blur_px is None else level_blur_px, mm_per_px
         )
     elif model_stands:
-        wide = _wider_span(grey, camera, xs, x_hub, lip_y, rise, passes[-1][1], by_model)
+        wide = _wider_span(grey, camera, xs, x_hub, lip_y, rise, TRACK_PASSES[-1][1], by_model)
     if wide is not None:
         height, curve_points = wide
     else:
         curve_points = np.stack([xs[ok][used] - x_hub, z_lines[ok][used]], axis=1)  # (dx, z) the curve holds on
     if residual > 0.5:
         raise Rejected("lip_ambiguous", f"lip edge is ragged (residual {residual:.2f} mm)")
-    mean_profile = central
-    below = (zs > height - 10.0) & (zs < height - 3.0)
-    above = (zs > height + 2.0) & (zs < height + 5.0)
-    dark = float(np.median(mean_profile[below])) if below.any() else float("nan")
-    bright = float(np.median(mean_profile[above])) if above.any() else float("nan")
+    # the step just above and below the edge, in the windows the lip was chosen by: further up,
+    # a black car's panel above a narrow lit band is as dark as the well, and a lip found clearly
+    # (0.01-0.16 mm off on nine such frames) was rejected as too faint
+    below = (zs > height - LEVEL_BELOW_MM[1]) & (zs < height - LEVEL_BELOW_MM[0])
+    above = (zs > height + LEVEL_ABOVE_MM[0]) & (zs < height + LEVEL_ABOVE_MM[1])
+    dark = float(np.median(central[below])) if below.any() else float("nan")
+    bright = float(np.median(central[above])) if above.any() else float("nan")
     contrast = bright - dark
     if not np.isfinite(contrast) or contrast < MIN_STEP_DN:
         raise Rejected("lip_not_found", f"lip step of {contrast:.1f} grey levels is too faint")
@@ -169,6 +174,23 @@ def find_lip(
         bright_level=bright,
         edge_points_world=edge_points,
     )
+
+
+def _follow(grey, camera, x_hub, lip_y, rise: RiseModel, sigma_mm, by_model=False):
+    """Step 2 of find_lip: the edge along more and more lines, each searched in a window about
+    the curve so far. Returns the last pass's lines, their expected heights and its track."""
+    coef = np.array([rise.z_edge])
+    # the span grows step by step: a curve fitted on a short span extrapolates its curvature badly
+    for k, (half_span, window_mm) in enumerate(TRACK_PASSES):
+        xs = x_hub + np.arange(-half_span, half_span + 0.5 * TRACK_SPACING_MM, TRACK_SPACING_MM)
+        expected = _curve(coef, xs - x_hub)
+        coarse = k < len(TRACK_PASSES) - 1  # the last pass gives a height, the others a window
+        if rise.edge_hidden or by_model:
+            track = _track_by_model(grey, camera, xs, x_hub, lip_y, expected, rise, window_mm, coarse)
+        else:
+            track = _track_by_derivative(grey, camera, xs, x_hub, lip_y, expected, sigma_mm, window_mm, coarse)
+        coef = track[3]
+    return xs, expected, track
 
 
 def _bright_side_clipped(zs, profile, height) -> bool:
@@ -309,8 +331,8 @@ def _choose_lip(
         return None
     strongest = peaks[np.argmax(d[peaks])]
     well = int(np.argmin(smooth[: strongest + 1]))
-    below_lo, below_hi = int(6.0 / STEP_MM), int(2.0 / STEP_MM)
-    above_lo, above_hi = int(1.2 / STEP_MM), int(3.0 / STEP_MM)
+    below_lo, below_hi = int(LEVEL_BELOW_MM[1] / STEP_MM), int(LEVEL_BELOW_MM[0] / STEP_MM)
+    above_lo, above_hi = int(LEVEL_ABOVE_MM[0] / STEP_MM), int(LEVEL_ABOVE_MM[1] / STEP_MM)
     candidates = peaks[(peaks > well) & (peaks <= strongest) & (peaks >= below_lo) & (peaks + above_hi < n)]
     if candidates.size == 0:
         return None
