@@ -252,3 +252,18 @@ def test_a_black_cars_lit_lip_band_is_contrast_enough():
     assert result.ok, result.reason
     assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.1
     assert result.quality["lip_contrast"] >= 6.0
+
+
+def test_a_black_rim_lost_in_the_tyre_is_named_as_such():
+    """A black five-spoke rim under dust at 2800 lux (extreme set, seed 5): rim and tyre are equally
+    bright, and only a dark circle inside the rim is seen, whose depth puts the wheel plane 26 mm
+    out. The frame is rejected for what it is, not as a car out of place."""
+    from sim.dataset import frame_seeds
+
+    camera = default_station().cameras["RR"]
+    car_seed, noise_seed = frame_seeds(5, "extreme", "RR", "E", 1)
+    car = sample_car(MODELS["E"], "RR", camera, "extreme", np.random.default_rng(car_seed))
+    assert car.rim_finish == "black" and abs(car.hub_y) < 5.0
+    image, _ = render_frame(camera, MODELS["E"], car, np.random.default_rng(noise_seed))
+    result = measure_frame(image, prepare_camera(camera), MODELS["E"], "RR")
+    assert result.reason == "rim_edge_ambiguous"

@@ -156,10 +156,13 @@ def measure_frame(
 
 def _check_rim(rim, grey: np.ndarray, camera: Camera, rim_radius: float) -> None:
     if abs(rim.plane_y_mm) > HUB_LATERAL_LIMIT_MM or abs(rim.centre_world[0]) > HUB_LONGITUDINAL_LIMIT_MM:
-        raise Rejected(
-            "hub_unexpected_position",
-            f"hub at X {rim.centre_world[0]:.0f} mm, wheel plane at Y {rim.plane_y_mm:.0f} mm from nominal",
-        )
+        where = f"hub at X {rim.centre_world[0]:.0f} mm, wheel plane at Y {rim.plane_y_mm:.0f} mm from nominal"
+        if rim.polarity > 0:
+            # a circle darker inside than out: a dark rim whose edge against the tyre is not seen,
+            # and the circle found (its flange's inner edge) is the wrong size: the car need not be
+            # out of place
+            raise Rejected("rim_edge_ambiguous", f"no bright rim edge against the tyre; the dark circle found puts the {where}")
+        raise Rejected("hub_unexpected_position", where)
     if rim.edge_width_px > MAX_EDGE_SIGMA_PX:
         raise Rejected("blurred", f"rim edge blur sigma {rim.edge_width_px:.1f} px")
 

@@ -14,6 +14,7 @@ REASONS = {
     "no_hub_found": "no rim circle of the recipe's size was found",
     "hub_unexpected_position": "the hub is far from where the station expects it",
     "rim_edge_incomplete": "too little of the rim edge was found, or it is not a circle",
+    "rim_edge_ambiguous": "a dark rim's edge against the tyre is not visible; the circle found is not the rim's",
     "lip_out_of_view": "the measuring point on the lip lies outside the image",
     "lip_not_found": "no fender lip edge above the hub",
     "lip_ambiguous": "the lip edge is not consistent along the lip",
