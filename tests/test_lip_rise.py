@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.special import ndtr
 
-from workers.vision.lip import STEP_MM, _rise_model, _step_edges
+from workers.vision.lip import STEP_MM, _fit_height, _rise_model, _step_edges, _wider_curve
 
 BLUR_MM = 0.9
 
@@ -85,8 +85,6 @@ def _line_edges(dx, z, noise=0.1, seed=0):
 
 
 def test_the_wider_span_is_taken_where_the_arch_stays_a_parabola():
-    from workers.vision.lip import _fit_height, _wider_curve
-
     dx = np.arange(-85.0, 85.01, 0.75)
     z = _line_edges(dx, 800.0 - 0.002 * dx**2)
     narrow = np.abs(dx) <= 55.0
@@ -98,8 +96,6 @@ def test_the_wider_span_is_taken_where_the_arch_stays_a_parabola():
 
 
 def test_the_narrow_span_stands_where_the_arch_bends_away_further_out():
-    from workers.vision.lip import _fit_height, _wider_curve
-
     dx = np.arange(-85.0, 85.01, 0.75)
     # a flat-topped arch: a parabola to +-55 mm, then falling away into its corners
     z = _line_edges(dx, 800.0 - 0.002 * dx**2 - 0.01 * np.clip(np.abs(dx) - 55.0, 0.0, None) ** 2)

@@ -7,12 +7,13 @@ import numpy as np
 import pytest
 
 from sim.catalog import MODELS, default_station
+from sim.dataset import frame_seeds
 from sim.render import render_frame
-from sim.scene import sample_car
+from sim.scene import PAINTS, sample_car
 from wheelarch.files import load_station, read_image
 from workers.vision.hub import ClassicalHubLocaliser
 from workers.vision.pipeline import measure_frame, measure_wheel, prepare_camera, to_grey
-from workers.vision.rim import fit_circle, fit_rim
+from workers.vision.rim import fit_circle, fit_rim, level_edge_blur
 
 
 @pytest.fixture(scope="module")
@@ -173,18 +174,18 @@ def test_level_blur_is_the_optics_even_on_a_moving_car(seed, code):
     car = sample_car(MODELS[code], "FL", camera, "field", np.random.default_rng(seed))
     radius = MODELS[code].rim_diameter_mm / 2
     for blur_px in (0.6, 1.2):
-        rims = []
+        mean_blur, level_blur = [], []
         for speed in (0.0, 1.0):
             frame_car = dataclasses.replace(car, blur_sigma_px=blur_px, speed_m_s=speed, dust_mg_m3=0.0, lux=1000.0)
             image, _ = render_frame(camera, MODELS[code], frame_car, np.random.default_rng(2))
             grey = to_grey(image)
-            rims.append(fit_rim(grey, camera, ClassicalHubLocaliser().locate(grey, camera, prepared.view, radius),
-                                radius))
-        still, moving = rims
-        assert moving.level_blur_px == pytest.approx(still.level_blur_px, abs=0.07)
-        assert moving.edge_width_px > still.edge_width_px + 0.15  # the mean profile sees the smear
+            rim = fit_rim(grey, camera, ClassicalHubLocaliser().locate(grey, camera, prepared.view, radius), radius)
+            mean_blur.append(rim.edge_width_px)
+            level_blur.append(level_edge_blur(grey, camera, rim))
+        assert level_blur[1] == pytest.approx(level_blur[0], abs=0.07)
+        assert mean_blur[1] > mean_blur[0] + 0.15  # the mean profile sees the smear
         # the optics' Gaussian widened by the pixel's own width (a box, variance 1/12 px^2)
-        assert still.level_blur_px == pytest.approx(np.hypot(blur_px, np.sqrt(1 / 12)), abs=0.12)
+        assert level_blur[0] == pytest.approx(np.hypot(blur_px, np.sqrt(1 / 12)), abs=0.12)
 
 
 @pytest.mark.parametrize("seed, code, position", [(4, "D", "FL"), (8, "B", "RR"), (21, "G", "RL")])
@@ -192,8 +193,6 @@ def test_an_overexposed_white_lip_is_placed_from_its_foot(seed, code, position):
     """A white panel at 2800 lux clips: only the foot of the lip's rise is seen. Fitted on
     samples interpolated between pixels, that foot put these lips 0.32-0.51 mm into the wheel
     well; fitted on the pixels, with the step's height shared along the lip, 0.18-0.22 mm."""
-    from sim.scene import PAINTS
-
     camera = default_station().cameras[position]
     prepared = prepare_camera(camera)
     car = sample_car(MODELS[code], position, camera, "field", np.random.default_rng(seed))
@@ -221,19 +220,23 @@ def test_a_black_steel_wheel_ends_at_its_lit_ridge():
     assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.25
 
 
+def _set_frame(seed, scenario, position, code, index):
+    """Frame `index` of a rendered set's (position, recipe) as render_set makes it: (image, car)."""
+    camera = default_station().cameras[position]
+    car_seed, noise_seed = frame_seeds(seed, scenario, position, code, index)
+    car = sample_car(MODELS[code], position, camera, scenario, np.random.default_rng(car_seed))
+    image, _ = render_frame(camera, MODELS[code], car, np.random.default_rng(noise_seed))
+    return image, car
+
+
 def test_a_faint_lip_under_a_bright_band_is_not_taken_for_the_band():
     """A black car at 150 lux (extreme set, seed 9): a faint lip (33 grey levels) with its band's
     much brighter top 3 mm above. The steepest point near the lip's step lay on the band top's
     flank, and the curve followed the band's top: +3.06 mm. The lip's own derivative peak is kept
     now; where the band's flank swallows it on most lines, the rise's two-step model is followed."""
-    from sim.dataset import frame_seeds
-
-    camera = default_station().cameras["FR"]
-    car_seed, noise_seed = frame_seeds(9, "extreme", "FR", "A", 1)
-    car = sample_car(MODELS["A"], "FR", camera, "extreme", np.random.default_rng(car_seed))
+    image, car = _set_frame(9, "extreme", "FR", "A", 1)
     assert car.paint_name == "black" and car.lux < 200
-    image, _ = render_frame(camera, MODELS["A"], car, np.random.default_rng(noise_seed))
-    result = measure_frame(image, prepare_camera(camera), MODELS["A"], "FR")
+    result = measure_frame(image, prepare_camera(default_station().cameras["FR"]), MODELS["A"], "FR")
     assert result.ok, result.reason
     assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.1
 
@@ -242,13 +245,8 @@ def test_a_black_cars_lit_lip_band_is_contrast_enough():
     """A black car in the lab set (seed 8, 655 lux): the lip is a narrow lit band on a panel as
     dark as the well. Its step was read 2-5 mm above the edge, on the dark panel, and the frame
     rejected as too faint (6.0 grey levels); read where the lip was chosen, it is measured."""
-    from sim.dataset import frame_seeds
-
-    camera = default_station().cameras["FL"]
-    car_seed, noise_seed = frame_seeds(8, "lab", "FL", "A", 0)
-    car = sample_car(MODELS["A"], "FL", camera, "lab", np.random.default_rng(car_seed))
-    image, _ = render_frame(camera, MODELS["A"], car, np.random.default_rng(noise_seed))
-    result = measure_frame(image, prepare_camera(camera), MODELS["A"], "FL")
+    image, car = _set_frame(8, "lab", "FL", "A", 0)
+    result = measure_frame(image, prepare_camera(default_station().cameras["FL"]), MODELS["A"], "FL")
     assert result.ok, result.reason
     assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.1
     assert result.quality["lip_contrast"] >= 6.0
@@ -258,12 +256,7 @@ def test_a_black_rim_lost_in_the_tyre_is_named_as_such():
     """A black five-spoke rim under dust at 2800 lux (extreme set, seed 5): rim and tyre are equally
     bright, and only a dark circle inside the rim is seen, whose depth puts the wheel plane 26 mm
     out. The frame is rejected for what it is, not as a car out of place."""
-    from sim.dataset import frame_seeds
-
-    camera = default_station().cameras["RR"]
-    car_seed, noise_seed = frame_seeds(5, "extreme", "RR", "E", 1)
-    car = sample_car(MODELS["E"], "RR", camera, "extreme", np.random.default_rng(car_seed))
+    image, car = _set_frame(5, "extreme", "RR", "E", 1)
     assert car.rim_finish == "black" and abs(car.hub_y) < 5.0
-    image, _ = render_frame(camera, MODELS["E"], car, np.random.default_rng(noise_seed))
-    result = measure_frame(image, prepare_camera(camera), MODELS["E"], "RR")
+    result = measure_frame(image, prepare_camera(default_station().cameras["RR"]), MODELS["E"], "RR")
     assert result.reason == "rim_edge_ambiguous"

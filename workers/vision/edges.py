@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 from scipy.ndimage import gaussian_filter1d
+from scipy.special import ndtr
 
 
 def sample_bilinear(image: np.ndarray, u: np.ndarray, v: np.ndarray) -> np.ndarray:
@@ -100,44 +101,35 @@ JOINT_FIT_PIXELS = 4000  # at most, for a clipped edge's smooth height (see clip
 def blurred_step(u: np.ndarray, sigma: float) -> tuple[np.ndarray, np.ndarray]:
     """A unit step blurred by a Gaussian of sigma, at distances u from it: (response, its
     derivative in u)."""
-    from scipy.special import ndtr
-
     z = u / sigma
     return ndtr(z), np.exp(-0.5 * z * z) / (np.sqrt(2.0 * np.pi) * sigma)
 
 
 def fit_clipped_step(across: np.ndarray, values: np.ndarray, dark: np.ndarray, sigma: float, polarity: float,
-                     edge_basis: np.ndarray, edge_start: np.ndarray, amp_basis: np.ndarray | None = None,
-                     log_amp: np.ndarray | None = None, iterations: int = 12
-                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                     edge_basis: np.ndarray, amp_basis: np.ndarray, iterations: int = 12
+                     ) -> tuple[np.ndarray, np.ndarray]:
     """A blurred step whose bright side clips, fitted on scattered pixels.
 
-    Each pixel k lies at `across` (its coordinate across the edge) and reads
+    Each pixel k lies at `across` (its coordinate across the expected edge) and reads
         I_k = dark_k + A_k * Phi(polarity * (across_k - edge_k) / sigma),
-        edge_k = edge_basis[k] @ c,   log A_k = amp_basis[k] @ a   (or the fixed log_amp[k]).
-    Only samples below SATURATION_DN count. Fitted on pixel centres, not on samples interpolated
-    between them: between two pixels a straight line lies above the convex foot of the rise,
-    which moves a fitted step by up to half a pixel into the dark side. One pixel's foot does not
-    pin both a step's height and its place, so the height is shared by many pixels through
-    `amp_basis` (smooth along the edge); with the height fixed, each edge needs only its own.
-    Levenberg-Marquardt with Huber weights (a speck, a glint). Returns (c, a, log_amp per pixel).
+        edge_k = edge_basis[k] @ c,   log A_k = amp_basis[k] @ a,
+    c starting at zero. Only samples below SATURATION_DN count. Fitted on pixel centres, not on
+    samples interpolated between them: between two pixels a straight line lies above the convex
+    foot of the rise, which moves a fitted step by up to half a pixel into the dark side. One
+    pixel's foot does not pin both a step's height and its place, so the height is shared by many
+    pixels through `amp_basis` (smooth along the edge). Levenberg-Marquardt with Huber weights (a
+    speck, a glint). Returns (c, a).
     """
     usable = np.isfinite(values) & np.isfinite(dark) & (values < SATURATION_DN)
     across, values, dark = across[usable], values[usable], dark[usable]
-    edge_basis = edge_basis[usable]
+    edge_basis, amp_basis = edge_basis[usable], amp_basis[usable]
     n_edge = edge_basis.shape[1]
-    fit_amp = amp_basis is not None
-    if fit_amp:
-        amp_basis = amp_basis[usable]
-        start = np.log(max(2.0 * (SATURATION_DN - float(np.median(dark))), 1.0))
-        a = np.linalg.lstsq(amp_basis, np.full(len(values), start), rcond=None)[0]
-    else:
-        fixed = np.asarray(log_amp)[usable]
-        a = np.zeros(0)
-    c = np.asarray(edge_start, float).copy()
+    start = np.log(max(2.0 * (SATURATION_DN - float(np.median(dark))), 1.0))
+    a = np.linalg.lstsq(amp_basis, np.full(len(values), start), rcond=None)[0]
+    c = np.zeros(n_edge)
 
     def model(c_, a_):
-        log_A = amp_basis @ a_ if fit_amp else fixed
+        log_A = amp_basis @ a_
         response, slope = blurred_step(polarity * (across - edge_basis @ c_), sigma)
         return log_A, slope, np.exp(log_A) * response
 
@@ -149,13 +141,13 @@ def fit_clipped_step(across: np.ndarray, values: np.ndarray, dark: np.ndarray, s
         scale = 1.4826 * np.median(np.abs(r)) + 0.5
         w = np.minimum(1.0, 2.0 * scale / np.maximum(np.abs(r), 1e-9))  # Huber at 2 scales
         j_edge = (-np.exp(log_A) * slope * polarity)[:, None] * edge_basis
-        J = np.hstack([j_edge, step[:, None] * amp_basis]) if fit_amp else j_edge
+        J = np.hstack([j_edge, step[:, None] * amp_basis])
         JW = J * w[:, None]
         normal = JW.T @ J
         grad = JW.T @ r
         cost = float(np.sum(w * r * r))
         for _ in range(8):
-            # the ridge keeps an edge with no usable pixel (a line fully clipped) at its start
+            # the ridge keeps a parameter that no usable pixel informs at its start
             delta = np.linalg.solve(normal + np.diag(damping * np.diag(normal) + ridge), grad)
             c_try, a_try = c + delta[:n_edge], a + delta[n_edge:]
             log_try, slope_try, step_try = model(c_try, a_try)
@@ -170,9 +162,7 @@ def fit_clipped_step(across: np.ndarray, values: np.ndarray, dark: np.ndarray, s
             break  # no step lowers the cost: converged
         if cost - cost_try <= 1e-6 * cost:
             break
-    out = np.full(usable.shape, np.nan)
-    out[usable] = log_A
-    return c, a, out
+    return c, a
 
 
 def pixels_near_curve(grey: np.ndarray, curve_u: np.ndarray, curve_v: np.ndarray, curve_t: np.ndarray,
@@ -242,6 +232,6 @@ def clipped_edge_offsets(across: np.ndarray, values: np.ndarray, dark: np.ndarra
     shape_basis, amp_basis = shape_basis[foot], amp_basis[foot]
     # the smooth height needs a few thousand pixels, not every one of a rim's tens of thousands
     joint = slice(None, None, max(1, -(-len(values) // JOINT_FIT_PIXELS)))
-    _, a, _ = fit_clipped_step(across[joint], values[joint], dark[joint], sigma, polarity, shape_basis[joint],
-                               np.zeros(shape_basis.shape[1]), amp_basis=amp_basis[joint])
+    _, a = fit_clipped_step(across[joint], values[joint], dark[joint], sigma, polarity, shape_basis[joint],
+                            amp_basis[joint])
     return clipped_bin_offsets(across, values, dark, amp_basis @ a, sigma, polarity, bins, n_bins)

@@ -14,6 +14,7 @@ less noisy, but only where the arch is still a parabola that far out.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -73,8 +74,11 @@ def _sample_lines(grey, camera, xs, lip_y, z_grid, coarse=False):
 
 def find_lip(
     grey: np.ndarray, camera: Camera, hub_world: np.ndarray, plane_y_mm: float, rim_radius_mm: float,
-    lip_offset_mm: float, nominal_mm: float, blur_px: float = 1.0, level_blur_px: float | None = None,
+    lip_offset_mm: float, nominal_mm: float, blur_px: float = 1.0, level_blur: Callable[[], float] | None = None,
 ) -> LipEdge:
+    """The lip straight above the hub. blur_px is the rim edge's blur; level_blur, if given,
+    measures the blur across level edges, which a clipped lip is fitted with (asked for only
+    then: it costs a few ms)."""
     lip_y = plane_y_mm + camera.outboard_sign * lip_offset_mm
     x_hub = float(hub_world[0])
     # Start above the tyre: it stands on the floor, so its top is about twice the hub height
@@ -143,7 +147,7 @@ def find_lip(
     wide = None
     if _bright_side_clipped(zs, central, height):
         height, residual, used, coef, ok, z_lines = _refit_clipped(
-            grey, camera, xs, x_hub, lip_y, coef, blur_px if level_blur_px is None else level_blur_px, mm_per_px
+            grey, camera, xs, x_hub, lip_y, coef, blur_px if level_blur is None else level_blur(), mm_per_px
         )
     elif model_stands:
         wide = _wider_span(grey, camera, xs, x_hub, lip_y, rise, TRACK_PASSES[-1][1], by_model)
@@ -282,7 +286,7 @@ def _height_variance(dx: np.ndarray) -> float:
 
 def _refit_clipped(grey, camera, xs, x_hub, lip_y, coef, blur_px, mm_per_px):
     """Per-line lip edges where the panel clips, from a blurred-step model fitted on the pixels
-    themselves (see fit_clipped_step), then the curve.
+    themselves (see clipped_edge_offsets), then the curve.
 
     Only the foot of a clipped rise is seen, a pixel or two per line, which cannot fix both the
     rise's height and its place: the height is fitted smoothly along the lip on every line's
@@ -348,10 +352,10 @@ def _choose_lip(
     if not clear.any():
         return None
     i = int(candidates[np.argmax(clear)])
-    # the steepest point of this rise, not a shoulder at its foot (haze, a clipped top); only
-    # within the blur's reach, a separate step further up (a narrow lip band's top) stays apart
+    # the steepest peak of this rise, not a shoulder at its foot (haze, a clipped top); only
+    # within the blur's reach, a separate step further up (a narrow lip band's top) stays apart.
     # A peak, not any sample: the flank of a band's top a few mm up is steeper than a faint lip
-    # of its own and would carry the edge up to the band's top (+3 mm on a black car at 150 lux).
+    # and would carry the edge up to the band's top (+3 mm on a black car at 150 lux).
     reach = int(max(1.2 * blur_mm, 0.6) / STEP_MM)
     near = peaks[np.abs(peaks - i) <= reach]
     return float(zs[near[np.argmax(d[near])]])

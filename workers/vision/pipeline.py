@@ -8,6 +8,7 @@ than pass on a doubtful number.
 
 from __future__ import annotations
 
+import functools
 import time
 from dataclasses import dataclass, field
 
@@ -19,7 +20,7 @@ from workers.vision.geometry import Camera
 from workers.vision.hub import ClassicalHubLocaliser, HubLocaliser, RectifiedView, rectified_view
 from workers.vision.lip import find_lip
 from workers.vision.result import Measurement, Rejected, rejected
-from workers.vision.rim import fit_rim, rim_circle_pixels
+from workers.vision.rim import fit_rim, level_edge_blur, rim_circle_pixels
 
 HUB_LATERAL_LIMIT_MM = 15.0  # |wheel plane Y| beyond this: the car is not where the station expects (guided +-5 mm)
 HUB_LONGITUDINAL_LIMIT_MM = 150.0
@@ -112,7 +113,7 @@ def measure_frame(
         if nominal is None:
             raise Rejected("lip_not_found", f"recipe {model.code} has no nominal height for {position}")
         lip = find_lip(grey, camera, hub, rim.plane_y_mm, rim_radius, model.lip_offset_mm, nominal, rim.edge_width_px,
-                       rim.level_blur_px)
+                       functools.partial(level_edge_blur, grey, camera, rim))
         lap("lip")
         if abs(lip.height_mm - nominal) > MAX_DEVIATION_MM:
             # far beyond any spring or load scatter: more likely a wrong edge (cladding, a crease)

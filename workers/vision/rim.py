@@ -10,6 +10,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import minimize_scalar
+from scipy.special import ndtr
 
 from workers.vision.edges import (
     SATURATION_DN, clipped_edge_offsets, derivative, pixels_near_curve, sample_bilinear, sample_coarse,
@@ -32,6 +34,10 @@ CLIPPED_RIM_HARMONICS = 8  # of the clipped rim's step height around the circle 
 LEVEL_BLUR_REACH_BLURS = 2.5  # pixels within this many blurs of the edge (and one more pixel)
 LEVEL_MIN_BINS = 3  # unclipped bins needed to fit the level blur; fewer: the mean profile's blur
 LEVEL_MIN_DARK_PIXELS = 10  # a bin's dark level is the mean of at least these
+# sectors of the circle (middle angle, half width, crossing image rows once rather than columns),
+# Z up: all round in four quarters, and the level top and bottom
+ROUND_SECTORS = tuple((k * 0.5 * np.pi, 0.25 * np.pi, k % 2 == 0) for k in range(4))
+LEVEL_SECTORS = tuple((middle, np.radians(LEVEL_SECTOR_DEG), False) for middle in (0.5 * np.pi, 1.5 * np.pi))
 EDGE_SMOOTHING_PX = 0.9  # the edge derivative's Gaussian; wider is less noisy but the flange's ridge pulls it
 
 
@@ -45,7 +51,7 @@ class RimCircle:
     radius_sigma_mm: float  # standard error of the fitted radius
     inlier_fraction: float
     edge_width_px: float  # blur of the rim edge (Gaussian sigma), px
-    level_blur_px: float  # blur across the edge where it runs level (top, bottom), on the pixels themselves
+    level_blur_px: float | None  # blur across its level edges, where the rim clipped and needed it; else None
     contrast: float  # median grey step across the edge
     polarity: float  # -1: rim brighter than tyre
     edge_points_plane: np.ndarray  # (N, 2) inlier edge points (X, Z) on Y = 0
@@ -204,12 +210,9 @@ def _ridge_edge(grey, camera, centre, radius):
     falling = -derivative(profiles, step, max(0.9 * mm_per_px, step))
     inside = (radii >= radius + RIDGE_MIN_MM) & (radii <= radius + RIDGE_MAX_MM)
     rows = valid.all(axis=1)
-    if rows.sum() < 90:
-        return None
     edge_r = radii[inside][np.argmax(falling[rows][:, inside], axis=1)]
-    edge_strength = np.max(falling[rows][:, inside], axis=1)
-    edge_r = edge_r[edge_strength > 0]
-    if edge_r.size < 90:
+    edge_r = edge_r[np.max(falling[rows][:, inside], axis=1) > 0]
+    if edge_r.size < 90:  # a quarter of the 360 angles
         return None
     grid = np.arange(radius + RIDGE_MIN_MM, radius + RIDGE_MAX_MM + 1e-9, 0.1)
     near = np.abs(edge_r[None, :] - grid[:, None]) <= RIDGE_AGREEMENT_MM
@@ -244,6 +247,12 @@ def _refine_circle(grey, camera, centre, radius, polarity, half_window, n_angles
     return fit_centre, fit_radius, inlier, pts, edges, mm_per_px
 
 
+def _bright_side(offsets, polarity):
+    """Where a profile's samples (offsets in mm from the edge, outwards) are on the rim's bright
+    side, 0.8-3 mm from the edge, past its blur: polarity -1, a rim brighter than the tyre, inside."""
+    return (polarity * offsets > 0.8) & (polarity * offsets < 3.0)
+
+
 def _edge_blur_and_clipping(grey, camera, centre, radius, polarity) -> tuple[float, float]:
     """Blur of the rim edge (Gaussian sigma, px) from the mean radial profile about the fitted
     circle, and the share of angles whose bright side is clipped at 255.
@@ -257,7 +266,7 @@ def _edge_blur_and_clipping(grey, camera, centre, radius, polarity) -> tuple[flo
     if not rows.any():
         return float("inf"), 0.0
     offsets = radii - radius
-    bright_side = (polarity * offsets > 0.8) & (polarity * offsets < 3.0)  # polarity -1: the rim, inside
+    bright_side = _bright_side(offsets, polarity)
     clipped = float((profiles[rows][:, bright_side].max(axis=1) >= SATURATION_DN).mean())
     mean = profiles[rows].mean(axis=0)
     d = polarity * derivative(mean[None, :], step, smooth)[0]
@@ -278,6 +287,16 @@ def _edge_blur_and_clipping(grey, camera, centre, radius, polarity) -> tuple[flo
     return float(np.sqrt(max(sigma_mm**2 - smooth**2, 0.0))) / mm_per_px, clipped
 
 
+def level_edge_blur(grey: np.ndarray, camera: Camera, rim: RimCircle) -> float:
+    """The blur across a fitted rim's level edges (see _level_edge_blur): what a clipped lip is
+    fitted with. Asked for only where an edge clips, it costs nothing on the other frames; a
+    clipped rim measured it already, on the circle before its refit."""
+    if rim.level_blur_px is not None:
+        return rim.level_blur_px
+    return _level_edge_blur(grey, camera, np.array(rim.centre_plane_mm), rim.radius_plane_mm, rim.polarity,
+                            rim.edge_width_px)
+
+
 def _level_edge_blur(grey, camera, centre, radius, polarity, blur_px) -> float:
     """Blur (Gaussian sigma, px) across the rim edge where it runs level in the image, at its top
     and bottom: the blur the lip's level edge has too. Motion smears along the level edges, not
@@ -287,19 +306,11 @@ def _level_edge_blur(grey, camera, centre, radius, polarity, blur_px) -> float:
     (in closed form for a given sigma) and one sigma for all. Bins whose bright side clips are
     left out (a clipped step's foot cannot fix its blur as well as its height); without enough
     others, the mean profile's blur it is."""
-    from scipy.optimize import minimize_scalar
-    from scipy.special import ndtr
-
     reach_px = LEVEL_BLUR_REACH_BLURS * blur_px + 1.0
-    across, values, bins = [], [], []
-    for k, middle in enumerate((0.5 * np.pi, 1.5 * np.pi)):  # Z up: the top, then the bottom
-        angles = middle + np.radians(np.linspace(-LEVEL_SECTOR_DEG, LEVEL_SECTOR_DEG, 241))
-        grey_levels, distance, angle = pixels_near_curve(grey, *_imaged_circle(camera, centre, radius, angles),
-                                                         angles, reach_px)
-        across.append(distance * _outward_sign(camera, centre, radius, middle, by_rows=False))
-        values.append(grey_levels)
-        bins.append(2 * np.floor((angle - angles[0]) / np.radians(LEVEL_BIN_DEG)).astype(np.intp) + k)
-    across, values, bins = np.concatenate(across), np.concatenate(values), np.concatenate(bins)
+    across, values, angle, sector = _pixels_about_circle(grey, camera, centre, radius, reach_px, LEVEL_SECTORS)
+    middles = np.array([middle for middle, _, _ in LEVEL_SECTORS])
+    from_start = (angle - middles[sector] + np.radians(LEVEL_SECTOR_DEG)) % (2.0 * np.pi)
+    bins = 2 * np.floor(from_start / np.radians(LEVEL_BIN_DEG)).astype(np.intp) + sector
     n_bins = int(bins.max(initial=-1)) + 1
     clipped_bins = np.bincount(bins[values >= SATURATION_DN], minlength=n_bins) > 0
     dark_side = polarity * across < -LEVEL_BLUR_REACH_BLURS * blur_px  # polarity -1: the tyre, outside
@@ -332,13 +343,11 @@ def _refit_clipped_rim(grey, camera, centre, radius, polarity, blur_px, mm_per_p
     """
     profiles, valid, _, angles, radii = _polar_profiles(grey, camera, centre, radius, 5.0)
     offsets = radii - radius
-    toward_bright = polarity * offsets  # polarity -1: the rim, inside, is the bright side
     rows = valid.all(axis=1)
-    bright_side = (toward_bright > 0.8) & (toward_bright < 3.0)
-    clipped = rows & (np.where(bright_side[None, :], profiles, 0.0).max(axis=1) >= SATURATION_DN)
-    dark_side = toward_bright < -2.5
+    clipped = rows & (profiles[:, _bright_side(offsets, polarity)].max(axis=1) >= SATURATION_DN)
+    dark_side = polarity * offsets < -2.5
     dark = np.where(rows, np.median(profiles[:, dark_side], axis=1), np.nan)
-    across, values, theta = _pixels_about_circle(grey, camera, centre, radius, 2.0 / mm_per_px + 2.5 * blur_px)
+    across, values, theta, _ = _pixels_about_circle(grey, camera, centre, radius, 2.0 / mm_per_px + 2.5 * blur_px)
     angle_bin = np.rint(theta / (2.0 * np.pi) * N_ANGLES).astype(np.intp) % N_ANGLES
     shape = np.stack([np.ones_like(theta), np.cos(theta), np.sin(theta)], axis=1)  # radius and centre
     harmonics = np.arange(1, CLIPPED_RIM_HARMONICS + 1)[None, :] * theta[:, None]
@@ -371,17 +380,17 @@ def _outward_sign(camera, centre, radius, angle, by_rows):
     return 1.0 if outer[k][0] > inner[k][0] else -1.0
 
 
-def _pixels_about_circle(grey, camera, centre, radius, reach_px):
-    """The pixels within reach_px of the imaged circle, all round: (distance outwards in px,
-    grey level, angle on the wheel plane), in four quarters that each cross image columns (top,
-    bottom) or rows (the sides) once."""
+def _pixels_about_circle(grey, camera, centre, radius, reach_px, sectors=ROUND_SECTORS):
+    """The pixels within reach_px of the imaged circle in sectors (middle angle on the wheel plane,
+    half width, whether the sector crosses image rows rather than columns once): (distance
+    outwards in px, grey level, angle on the wheel plane, sector index)."""
     parts = []
-    for middle, by_rows in ((0.0, True), (0.5 * np.pi, False), (np.pi, True), (1.5 * np.pi, False)):
-        angles = middle + np.linspace(-0.25 * np.pi, 0.25 * np.pi, 181)[:-1]  # [-45, 45) degrees
+    for k, (middle, half, by_rows) in enumerate(sectors):
+        angles = middle + np.linspace(-half, half, 181)[:-1]  # half-open: sectors that meet share no pixel
         values, distance, angle = pixels_near_curve(grey, *_imaged_circle(camera, centre, radius, angles), angles,
                                                     reach_px, by_rows=by_rows)
         parts.append((distance * _outward_sign(camera, centre, radius, middle, by_rows), values,
-                      angle % (2.0 * np.pi)))
+                      angle % (2.0 * np.pi), np.full(len(values), k)))
     return tuple(np.concatenate(column) for column in zip(*parts))
 
 
@@ -399,8 +408,9 @@ def fit_rim(grey: np.ndarray, camera: Camera, estimate: HubEstimate, rim_radius_
             raise Rejected("rim_edge_incomplete", "rim edge lost on refinement")
         centre, rad, inlier, pts, edges, mm_per_px = fit
     blur_px, clipped_share = _edge_blur_and_clipping(grey, camera, centre, rad, polarity)
-    level_blur_px = _level_edge_blur(grey, camera, centre, rad, polarity, blur_px)
+    level_blur_px = None
     if clipped_share >= 0.1:
+        level_blur_px = _level_edge_blur(grey, camera, centre, rad, polarity, blur_px)
         clipped_fit = _refit_clipped_rim(grey, camera, centre, rad, polarity, level_blur_px, mm_per_px)
         if clipped_fit is not None:
             centre, rad, inlier, pts = clipped_fit
