@@ -1,10 +1,10 @@
-"""The lip's rise model on synthetic profiles with known edges: the band cases the derivative alone gets wrong."""
+"""The lip on synthetic profiles with known edges: the band cases the derivative alone gets wrong, and when a step is clear enough for a lip."""
 
 import numpy as np
 import pytest
 from scipy.special import ndtr
 
-from workers.vision.lip import STEP_MM, _fit_height, _rise_model, _step_edges, _wider_curve
+from workers.vision.lip import STEP_MM, _clear_step, _fit_height, _rise_model, _step_edges, _wider_curve, black_level
 
 BLUR_MM = 0.9
 
@@ -102,3 +102,27 @@ def test_the_narrow_span_stands_where_the_arch_bends_away_further_out():
     narrow = np.abs(dx) <= 55.0
     height, residual, _, _ = _fit_height(dx[narrow], z[narrow])
     assert _wider_curve(dx[narrow], z[narrow], height, residual, dx[~narrow], z[~narrow]) is None
+
+
+def test_the_frames_black_is_its_darkest_block():
+    grey = np.full((1536, 2048), 60, np.uint8)
+    grey[400:440, 900:940] = 20  # 40 px: holds at least one whole 16-px block
+    grey[100, 100] = 0  # one dead pixel is not the frame's black
+    assert black_level(grey) == pytest.approx(20.0, abs=0.5)
+
+
+def test_a_lips_ratio_is_taken_above_the_frames_black():
+    # a black car under dust: a 13-level step on a well at 68, the frame's black at 58
+    assert not _clear_step(68.0, 81.0, 0.0)
+    assert _clear_step(68.0, 81.0, 58.0)
+    # the same step on a bright well is no lip, whatever the black
+    assert not _clear_step(168.0, 181.0, 58.0)
+
+
+def test_a_faint_step_counts_only_where_it_is_sharp():
+    dark, bright, black = 16.3, 21.4, 12.0  # 5 levels, 1.6 times the well above black
+    assert not _clear_step(dark, bright, black)
+    assert _clear_step(dark, bright, black, sharp_edge=True)
+    assert not _clear_step(dark, dark + 3.5, black, sharp_edge=True)  # fainter than any lip
+    steps = _clear_step(np.array([dark, dark]), np.array([bright, bright]), black, np.array([True, False]))
+    assert steps.tolist() == [True, False]

@@ -260,3 +260,51 @@ def test_a_black_rim_lost_in_the_tyre_is_named_as_such():
     assert car.rim_finish == "black" and abs(car.hub_y) < 5.0
     result = measure_frame(image, prepare_camera(default_station().cameras["RR"]), MODELS["E"], "RR")
     assert result.reason == "rim_edge_ambiguous"
+
+
+def _measured_set_frame(seed, scenario, position, code, index):
+    image, car = _set_frame(seed, scenario, position, code, index)
+    result = measure_frame(image, prepare_camera(default_station().cameras[position]), MODELS[code], position)
+    return result, car
+
+
+def test_a_rim_edge_whose_points_scatter_is_rejected_not_measured():
+    """A black steel wheel with a hubcap under dust at 2500 lux (extreme set, seed 9): the rim is
+    barely seen against the tyre (4 grey levels), its edge points scatter by 1.27 mm about the
+    circle and the radius came out 0.8 px long, the height 1.16 mm low, yet the frame was
+    accepted: the radius's own uncertainty (0.03 mm) does not see a bias."""
+    result, car = _measured_set_frame(9, "extreme", "RL", "D", 0)
+    assert (car.rim_style, car.rim_finish) == ("steel_hubcap", "black")
+    assert result.reason == "rim_edge_incomplete"
+    assert "not a clean circle" in result.detail
+
+
+def test_a_hazy_black_cars_lip_is_seen_above_the_veil():
+    """A black car under 9.9 mg/m3 of dust (extreme set, seed 8): the veil lifts the well and the
+    lip alike, and the lip's 13-level step had a ratio of 1.18, below the 1.2 a lip needs, so
+    the frame was rejected (lip_not_found). Above the frame's black it is 1.9."""
+    result, car = _measured_set_frame(8, "extreme", "RR", "A", 0)
+    assert car.paint_name == "black" and car.dust_mg_m3 > 9.0
+    assert result.ok, result.reason
+    assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.1
+
+
+@pytest.mark.parametrize("position, code, index", [("FR", "F", 1), ("RL", "B", 0)])
+def test_a_faint_but_sharp_lip_counts(position, code, index):
+    """A black car at 530 lux and a red one at 52 lux, both under 8-9 mg/m3 of dust (extreme set,
+    seed 9): the lip's step is 5 grey levels, below the 6 a lip needs in general, but as sharp as
+    the optics and 1.6-2 times the well above the frame's black. Both were rejected as
+    lip_not_found."""
+    result, car = _measured_set_frame(9, "extreme", position, code, index)
+    assert car.dust_mg_m3 > 7.0
+    assert result.ok, result.reason
+    assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.1
+
+
+def test_a_step_in_the_well_that_is_not_followed_gives_way_to_the_lip():
+    """A black car at 2700 lux (extreme set, seed 9): two steps of the wheel well's texture 10-13 mm
+    below the lip pass for a lip on the central lines, but are not followed along it; the frame
+    was rejected as lip_ambiguous. The next clear step up, the lip, is tried and measured."""
+    result, car = _measured_set_frame(9, "extreme", "FL", "G", 0)
+    assert result.ok, result.reason
+    assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.2

@@ -17,6 +17,7 @@ import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 from scipy.ndimage import gaussian_filter1d
 from scipy.special import ndtr
@@ -47,7 +48,10 @@ MIN_STEP_DN = 6.0  # smallest grey step accepted as a lip
 LEVEL_BELOW_MM = (2.0, 6.0)  # the well's level is read this far below an edge,
 LEVEL_ABOVE_MM = (1.2, 3.0)  # the lip's this far above it
 LOG_FLOOR_DN = 4.0  # keeps the noise of near-black pixels from dominating contrast ratios
-MIN_STEP_RATIO = 1.2  # the lip is at least this much brighter than the well below it
+MIN_STEP_RATIO = 1.2  # the lip is at least this much brighter than the well below it (above black)
+FAINT_STEP_DN, FAINT_STEP_RATIO = 4.0, 1.3  # or a fainter step, brighter in ratio,
+FAINT_STEP_SHARPNESS = 0.95  # and as sharp as a blurred step (the lips found so: 1.05-1.17)
+MAX_LIP_CANDIDATES = 3  # clear steps tried as the lip, lowest first
 MIN_LINE_SHARE = 0.4  # of the lines over the full span, the final curve must hold on this share
 MODEL_AGREEMENT_MM = 0.15  # step-model and derivative lip heights further apart: keep the derivative's
 TWO_STEP_EVIDENCE = 50.0  # residual drop, in noise variances, for a two-step rise to count
@@ -70,6 +74,28 @@ def _sample_lines(grey, camera, xs, lip_y, z_grid, coarse=False):
     `coarse` samples through cv2.remap (1/32 px), for the searches that a precise pass follows."""
     u, v = camera.project_xz_lines(np.broadcast_to(xs[:, None], z_grid.shape), z_grid, lip_y)
     return (sample_coarse if coarse else sample_bilinear)(grey, u, v), (u, v)
+
+
+def black_level(grey: np.ndarray) -> float:
+    """The frame's black: the mean of its darkest 16-px block (every 4th pixel). Under dust it
+    holds the haze's veil, which lifts the well and the lip alike."""
+    sample = grey[::4, ::4]
+    blocks = cv2.resize(sample, (sample.shape[1] // 4, sample.shape[0] // 4), interpolation=cv2.INTER_AREA)
+    return float(blocks.min())
+
+
+def _clear_step(dark, bright, black, sharp_edge=False):
+    """Is a rise from `dark` to `bright` clear enough for a lip? Its ratio is taken above the
+    frame's black: a haze's veil adds to both sides and would flatten it (13 grey levels at a
+    ratio of 1.18 on a black car under 10 mg/m3, 1.9 without the veil). A step of at least
+    MIN_STEP_DN counts; a fainter one only where it is as sharp as the optics make an edge and
+    clearly brighter (steps in the well's texture are softer, or fainter in ratio): `sharp_edge`
+    says it is (per step, or for all)."""
+    step = bright - dark
+    ratio = (bright - black + LOG_FLOOR_DN) / (np.maximum(dark - black, 0.0) + LOG_FLOOR_DN)
+    clear = (step >= MIN_STEP_DN) & (ratio >= MIN_STEP_RATIO)
+    faint = (step >= FAINT_STEP_DN) & (ratio >= FAINT_STEP_RATIO) & sharp_edge
+    return clear | faint
 
 
 def find_lip(
@@ -107,10 +133,26 @@ def find_lip(
     d_central = derivative(central[None, :], STEP_MM, sigma_mm)[0]
     smooth = gaussian_filter1d(central, 3.0 / STEP_MM, mode="nearest")
     blur_mm = max(blur_px * mm_per_px, STEP_MM)
-    z_edge = _choose_lip(zs, central, d_central, smooth, blur_mm, sigma_mm)
-    if z_edge is None:
+    black = black_level(grey)
+    candidates = _lip_candidates(zs, central, d_central, smooth, blur_mm, sigma_mm, black)
+    if not candidates:
         raise Rejected("lip_not_found", "no dark-to-bright step above the wheel well")
-    rise = _rise_model(zs, central, z_edge, blur_mm, hidden=True)  # a band above is modelled on all lines, later
+    # a step in the well's texture may pass for the lip on the central lines and then not be
+    # followed along the lip: the next clear step up is tried, the lowest one's reason kept
+    first_rejection = None
+    for z_edge in candidates[:MAX_LIP_CANDIDATES]:
+        try:
+            return _lip_from(grey, camera, x_hub, lip_y, zs, central, z_edge, blur_mm, sigma_mm, mm_per_px, blur_px,
+                             level_blur, black)
+        except Rejected as exc:
+            first_rejection = first_rejection or exc
+    raise first_rejection
+
+
+def _lip_from(grey, camera, x_hub, lip_y, zs, central, z_edge, blur_mm, sigma_mm, mm_per_px, blur_px, level_blur,
+              black) -> LipEdge:
+    """Steps 2 and 3 of find_lip from the step chosen at z_edge on the central profile."""
+    rise = _rise_model(zs, central, z_edge, blur_mm, hidden=True, black=black)  # a band above is modelled on all lines, later
 
     # 2. Follow the edge along many lines, near and then far, each line searched only in a
     # short window about the curve fitted so far; per line the derivative peak nearest the
@@ -133,7 +175,7 @@ def find_lip(
     # fitted again on all lines aligned on the curve so that its blur and band gap do not move
     # with the noise. Where it disagrees with the derivative, the model does not describe this
     # rise: the derivative stands.
-    rise = _aligned_rise_model(grey, camera, xs, lip_y, expected, rise, blur_mm)
+    rise = _aligned_rise_model(grey, camera, xs, lip_y, expected, rise, blur_mm, black)
     try:
         by_model = _track_by_model(grey, camera, xs, x_hub, lip_y, expected, rise, TRACK_PASSES[-1][1])
     except Rejected:
@@ -165,7 +207,7 @@ def find_lip(
     dark = float(np.median(central[below])) if below.any() else float("nan")
     bright = float(np.median(central[above])) if above.any() else float("nan")
     contrast = bright - dark
-    if not np.isfinite(contrast) or contrast < MIN_STEP_DN:
+    if not np.isfinite(contrast) or not _clear_step(dark, bright, black, sharp_edge=True):  # it was chosen sharp
         raise Rejected("lip_not_found", f"lip step of {contrast:.1f} grey levels is too faint")
     point = np.array([x_hub, lip_y, height])
     edge_points = np.stack([x_hub + curve_points[:, 0], np.full(len(curve_points), lip_y), curve_points[:, 1]], axis=1)
@@ -318,10 +360,11 @@ def _refit_clipped(grey, camera, xs, x_hub, lip_y, coef, blur_px, mm_per_px):
     return height, residual, used, coef_fit, ok, z_lines
 
 
-def _choose_lip(
-    zs: np.ndarray, profile: np.ndarray, d: np.ndarray, smooth: np.ndarray, blur_mm: float, smooth_mm: float
-) -> float | None:
-    """The lowest clear dark-to-bright step above the darkest part of the wheel well.
+def _lip_candidates(
+    zs: np.ndarray, profile: np.ndarray, d: np.ndarray, smooth: np.ndarray, blur_mm: float, smooth_mm: float, black: float
+) -> list[float]:
+    """The clear dark-to-bright steps above the darkest part of the wheel well, lowest first:
+    the lowest is most likely the lip.
 
     Above the lip there may be stronger steps (cladding to paint, the light bar's reflection),
     below it the tyre's lettering; the lip is where the dark well ends. A step counts when the
@@ -332,14 +375,14 @@ def _choose_lip(
     is_peak[1:-1] = (d[1:-1] >= d[:-2]) & (d[1:-1] > d[2:]) & (d[1:-1] > 0)
     peaks = np.flatnonzero(is_peak)
     if peaks.size == 0:
-        return None
+        return []
     strongest = peaks[np.argmax(d[peaks])]
     well = int(np.argmin(smooth[: strongest + 1]))
     below_lo, below_hi = int(LEVEL_BELOW_MM[1] / STEP_MM), int(LEVEL_BELOW_MM[0] / STEP_MM)
     above_lo, above_hi = int(LEVEL_ABOVE_MM[0] / STEP_MM), int(LEVEL_ABOVE_MM[1] / STEP_MM)
     candidates = peaks[(peaks > well) & (peaks <= strongest) & (peaks >= below_lo) & (peaks + above_hi < n)]
     if candidates.size == 0:
-        return None
+        return []
     # mean grey level just below and just above each candidate (running sums: many candidates)
     csum = np.concatenate([[0.0], np.cumsum(profile)])
     dark = (csum[candidates - below_hi] - csum[candidates - below_lo]) / (below_lo - below_hi)
@@ -347,18 +390,20 @@ def _choose_lip(
     # and the candidate must be about as steep as a blurred step of that height: a noise ripple
     # in the well a few mm below the lip sees the lip's rise in its upper window, not under itself
     steepest_possible = (bright - dark) / (np.sqrt(blur_mm**2 + smooth_mm**2) * np.sqrt(2.0 * np.pi))
-    clear = (bright - dark >= MIN_STEP_DN) & ((bright + LOG_FLOOR_DN) >= MIN_STEP_RATIO * (dark + LOG_FLOOR_DN))
-    clear &= d[candidates] >= 0.5 * steepest_possible
-    if not clear.any():
-        return None
-    i = int(candidates[np.argmax(clear)])
-    # the steepest peak of this rise, not a shoulder at its foot (haze, a clipped top); only
-    # within the blur's reach, a separate step further up (a narrow lip band's top) stays apart.
-    # A peak, not any sample: the flank of a band's top a few mm up is steeper than a faint lip
-    # and would carry the edge up to the band's top (+3 mm on a black car at 150 lux).
+    sharpness = d[candidates] / np.maximum(steepest_possible, 1e-9)
+    clear = _clear_step(dark, bright, black, sharpness >= FAINT_STEP_SHARPNESS) & (sharpness >= 0.5)
+    # each at the steepest peak of its rise, not a shoulder at its foot (haze, a clipped top);
+    # only within the blur's reach, a separate step further up (a narrow lip band's top) stays
+    # apart. A peak, not any sample: the flank of a band's top a few mm up is steeper than a
+    # faint lip and would carry the edge up to the band's top (+3 mm on a black car at 150 lux).
     reach = int(max(1.2 * blur_mm, 0.6) / STEP_MM)
-    near = peaks[np.abs(peaks - i) <= reach]
-    return float(zs[near[np.argmax(d[near])]])
+    steepest = []
+    for i in candidates[clear]:
+        near = peaks[np.abs(peaks - i) <= reach]
+        z = float(zs[near[np.argmax(d[near])]])
+        if z not in steepest:
+            steepest.append(z)
+    return steepest
 
 
 def _step_design(z: np.ndarray, starts: np.ndarray, sigma: float) -> np.ndarray:
@@ -387,7 +432,7 @@ class RiseModel:
     edge_hidden: bool  # the edge has no derivative peak of its own: it is the foot of a larger rise
 
 
-def _rise_model(zs, profile, z_steep, blur_mm, hidden: bool) -> RiseModel:
+def _rise_model(zs, profile, z_steep, blur_mm, hidden: bool, black: float = 0.0) -> RiseModel:
     """Blurred-step models of the rise at the steepest point `z_steep`, blur free (a rolled lip is
     softer than the rim's edge): one step, or two steps of one common blur.
 
@@ -399,16 +444,16 @@ def _rise_model(zs, profile, z_steep, blur_mm, hidden: bool) -> RiseModel:
     A second step counts only where it explains the rise far better than one step does.
     `hidden` True looks for a darker band hiding the edge (else one step), False for a band's
     top above a clear edge. The grids are coarse (0.2 mm): the lines' fits and `_polish_rise`
-    place the edge finely.
+    place the edge finely. `black` is the frame's (see _clear_step; 0 where none is known).
     """
     blurs = blur_mm * np.array([1.0, 1.3, 1.7, 2.2, 3.0])
     near_steep = np.arange(z_steep - 0.6, z_steep + 0.61, 0.2)
     if hidden:
-        return _hidden_edge(zs, profile, z_steep, blurs, near_steep) or RiseModel(z_steep, blur_mm, None, False)
+        return _hidden_edge(zs, profile, z_steep, blurs, near_steep, black) or RiseModel(z_steep, blur_mm, None, False)
     return _band_above(zs, profile, z_steep, blurs, near_steep)
 
 
-def _hidden_edge(zs, profile, z_steep, blurs, near_steep) -> RiseModel | None:
+def _hidden_edge(zs, profile, z_steep, blurs, near_steep, black) -> RiseModel | None:
     """A lower step below the steepest point (a darker band), if it alone is a clear lip step."""
     _, best, evidence = _one_or_two_steps(
         zs, profile, z_steep, (-7.0, 4.0), blurs,
@@ -417,7 +462,7 @@ def _hidden_edge(zs, profile, z_steep, blurs, near_steep) -> RiseModel | None:
     if best is None or evidence <= TWO_STEP_EVIDENCE:
         return None
     z_low, z_high, (well, step_low, step_high), b = best
-    clear = step_low >= MIN_STEP_DN and (well + step_low + LOG_FLOOR_DN) >= MIN_STEP_RATIO * (well + LOG_FLOOR_DN)
+    clear = _clear_step(well, well + step_low, black)
     return RiseModel(z_low, b, z_high - z_low, edge_hidden=True) if clear and step_high >= MIN_STEP_DN else None
 
 
@@ -434,7 +479,7 @@ def _band_above(zs, profile, z_steep, blurs, near_steep) -> RiseModel:
     return RiseModel(z_steep, one_blur, None, edge_hidden=False)
 
 
-def _aligned_rise_model(grey, camera, xs, lip_y, expected, rise: RiseModel, blur_mm: float) -> RiseModel:
+def _aligned_rise_model(grey, camera, xs, lip_y, expected, rise: RiseModel, blur_mm: float, black: float) -> RiseModel:
     """The rise's model on the mean of all lines aligned on the tracked curve (z_edge relative
     to it); the central lines' model where the two disagree on what the rise is."""
     offsets = np.arange(-7.0, 10.0, STEP_MM)
@@ -443,7 +488,7 @@ def _aligned_rise_model(grey, camera, xs, lip_y, expected, rise: RiseModel, blur
         return rise
     mean = profiles[seen].mean(axis=0)
     steep = rise.band_gap_mm if rise.edge_hidden else 0.0
-    refined = _rise_model(offsets, mean, steep, blur_mm, hidden=rise.edge_hidden)
+    refined = _rise_model(offsets, mean, steep, blur_mm, hidden=rise.edge_hidden, black=black)
     if refined.edge_hidden != rise.edge_hidden:
         return rise  # the central lines and all lines disagree on what the rise is: keep the first
     return _polish_rise(offsets, mean, refined)

@@ -25,6 +25,8 @@ from workers.vision.rim import fit_rim, level_edge_blur, rim_circle_pixels
 HUB_LATERAL_LIMIT_MM = 15.0  # |wheel plane Y| beyond this: the car is not where the station expects (guided +-5 mm)
 HUB_LONGITUDINAL_LIMIT_MM = 150.0
 MAX_EDGE_SIGMA_PX = 3.5
+MAX_RIM_RESIDUAL_MM = 0.6  # good rims' points scatter 0.03 mm (median), the faintest measured under dust 0.38
+MAX_RIM_RADIUS_SIGMA_MM = 0.06
 MAX_DEVIATION_MM = 60.0
 DARK_P99_DN = 12.0
 SATURATED_DN = 254.0
@@ -156,13 +158,25 @@ def measure_frame(
 
 
 def _check_rim(rim, grey: np.ndarray, camera: Camera, rim_radius: float) -> None:
-    if abs(rim.plane_y_mm) > HUB_LATERAL_LIMIT_MM or abs(rim.centre_world[0]) > HUB_LONGITUDINAL_LIMIT_MM:
-        where = f"hub at X {rim.centre_world[0]:.0f} mm, wheel plane at Y {rim.plane_y_mm:.0f} mm from nominal"
-        if rim.polarity > 0:
-            # a circle darker inside than out: a dark rim whose edge against the tyre is not seen,
-            # and the circle found (its flange's inner edge) is the wrong size: the car need not be
-            # out of place
-            raise Rejected("rim_edge_ambiguous", f"no bright rim edge against the tyre; the dark circle found puts the {where}")
+    out_of_place = abs(rim.plane_y_mm) > HUB_LATERAL_LIMIT_MM or abs(rim.centre_world[0]) > HUB_LONGITUDINAL_LIMIT_MM
+    where = f"hub at X {rim.centre_world[0]:.0f} mm, wheel plane at Y {rim.plane_y_mm:.0f} mm from nominal"
+    if out_of_place and rim.polarity > 0:
+        # a circle darker inside than out: a dark rim whose edge against the tyre is not seen,
+        # and the circle found (its flange's inner edge) is the wrong size: the car need not be
+        # out of place
+        raise Rejected("rim_edge_ambiguous", f"no bright rim edge against the tyre; the dark circle found puts the {where}")
+    # the radius sets the wheel plane's depth (1100 mm * 0.06 / 216 ~ 0.3 mm) and so the lip
+    # height: it must be pinned down, and the points must follow one edge. Points scattered far
+    # beyond a faint edge's noise follow none, and bias the radius beyond what their number
+    # promises (a black steel rim under dust: 1.27 mm of scatter, the radius 0.8 px long, the
+    # height 1.16 mm low).
+    if rim.residual_mm > MAX_RIM_RESIDUAL_MM or rim.radius_sigma_mm > MAX_RIM_RADIUS_SIGMA_MM:
+        raise Rejected(
+            "rim_edge_incomplete",
+            f"rim edge is not a clean circle (residual {rim.residual_mm:.2f} mm, "
+            f"radius uncertainty {rim.radius_sigma_mm:.3f} mm)",
+        )
+    if out_of_place:
         raise Rejected("hub_unexpected_position", where)
     if rim.edge_width_px > MAX_EDGE_SIGMA_PX:
         raise Rejected("blurred", f"rim edge blur sigma {rim.edge_width_px:.1f} px")

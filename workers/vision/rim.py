@@ -23,8 +23,6 @@ from workers.vision.result import Rejected
 
 N_ANGLES = 1440  # about one profile per edge pixel on a 17-inch rim at 1.1 m
 STEP_MM = 0.2
-MAX_EDGE_RESIDUAL_MM = 1.5
-MAX_RADIUS_SIGMA_MM = 0.06
 RIDGE_MIN_MM, RIDGE_MAX_MM = 0.5, 10.0  # a dark rim's lit flange ridge: its outer edge this far outside its inner one
 RIDGE_AGREEMENT_MM = 1.0
 RIDGE_MIN_SHARE = 0.5  # of the angles whose strongest falling edge agrees (chance: about 0.2)
@@ -424,14 +422,7 @@ def fit_rim(grey: np.ndarray, camera: Camera, estimate: HubEstimate, rim_radius_
         raise Rejected("rim_edge_incomplete", f"rim edge missing over {wrap.max() * 360.0 / N_ANGLES:.0f} deg")
     res = np.linalg.norm(pts[inlier] - centre, axis=1) - rad
     residual = float(1.4826 * np.median(np.abs(res - np.median(res))))
-    # what matters is how well the circle is pinned down, not each point: the radius sets the
-    # wheel plane's depth (1100 mm * 0.06 / 216 ~ 0.3 mm) and so the lip height
     radius_sigma = residual / np.sqrt(inlier.sum())
-    if residual > MAX_EDGE_RESIDUAL_MM or radius_sigma > MAX_RADIUS_SIGMA_MM:
-        raise Rejected(
-            "rim_edge_incomplete",
-            f"rim edge is not a clean circle (residual {residual:.2f} mm, radius uncertainty {radius_sigma:.3f} mm)",
-        )
     # the circle on Y = 0 is the real rim scaled about the camera centre by rho / r
     C = camera.centre_world
     scale = rim_radius_mm / rad
