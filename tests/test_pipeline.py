@@ -308,3 +308,14 @@ def test_a_step_in_the_well_that_is_not_followed_gives_way_to_the_lip():
     result, car = _measured_set_frame(9, "extreme", "FL", "G", 0)
     assert result.ok, result.reason
     assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.2
+
+
+def test_a_lip_under_a_cladding_darker_than_the_well_is_found():
+    """An SUV with 45 mm of black cladding above the arch under 9.7 mg/m3 of dust (extreme set,
+    seed 14): the veil makes the cladding darker than the well. The well's darkest part was looked
+    for below the strongest step, the cladding's top to the paint; it lay in the cladding, the lip
+    below was never a candidate, and the cladding's top was measured: +45 mm, accepted."""
+    result, car = _measured_set_frame(14, "extreme", "FL", "D", 1)
+    assert car.cladding_mm >= 40.0 and car.dust_mg_m3 > 9.0
+    assert result.ok, result.reason
+    assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.1

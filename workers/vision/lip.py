@@ -52,6 +52,7 @@ MIN_STEP_RATIO = 1.2  # the lip is at least this much brighter than the well bel
 FAINT_STEP_DN, FAINT_STEP_RATIO = 4.0, 1.3  # or a fainter step, brighter in ratio,
 FAINT_STEP_SHARPNESS = 0.95  # and as sharp as a blurred step (the lips found so: 1.05-1.17)
 MAX_LIP_CANDIDATES = 3  # clear steps tried as the lip, lowest first
+STRONG_STEP_SHARE = 0.5  # of the strongest step's slope: a step this steep may be the lip, the well lies below it
 MIN_LINE_SHARE = 0.4  # of the lines over the full span, the final curve must hold on this share
 MODEL_AGREEMENT_MM = 0.15  # step-model and derivative lip heights further apart: keep the derivative's
 TWO_STEP_EVIDENCE = 50.0  # residual drop, in noise variances, for a two-step rise to count
@@ -377,7 +378,12 @@ def _lip_candidates(
     if peaks.size == 0:
         return []
     strongest = peaks[np.argmax(d[peaks])]
-    well = int(np.argmin(smooth[: strongest + 1]))
+    # the well's darkest part lies below the lowest strong step, not the strongest: under a haze's
+    # veil a black cladding above the lip can be darker than the well, and the strongest step
+    # (the cladding's top to the paint) had the lip below its darkest part, out of the search
+    # (+45 mm, accepted)
+    lowest_strong = peaks[d[peaks] >= STRONG_STEP_SHARE * d[strongest]][0]
+    well = int(np.argmin(smooth[: lowest_strong + 1]))
     below_lo, below_hi = int(LEVEL_BELOW_MM[1] / STEP_MM), int(LEVEL_BELOW_MM[0] / STEP_MM)
     above_lo, above_hi = int(LEVEL_ABOVE_MM[0] / STEP_MM), int(LEVEL_ABOVE_MM[1] / STEP_MM)
     candidates = peaks[(peaks > well) & (peaks <= strongest) & (peaks >= below_lo) & (peaks + above_hi < n)]
