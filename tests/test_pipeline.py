@@ -319,3 +319,14 @@ def test_a_lip_under_a_cladding_darker_than_the_well_is_found():
     assert car.cladding_mm >= 40.0 and car.dust_mg_m3 > 9.0
     assert result.ok, result.reason
     assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.1
+
+
+def test_a_claddings_top_far_above_the_nominal_is_doubted():
+    """An SUV with 35 mm of black cladding under 5.8 mg/m3 of dust (extreme set, seed 16): the arch
+    edge below the cladding is a 3-level rise, too faint to be the lip, and the cladding's top was
+    measured instead: +35 mm, accepted. So far from the nominal, with a sharp rise near it, the
+    frame is doubted, not measured."""
+    result, car = _measured_set_frame(16, "extreme", "RL", "E", 0)
+    assert car.cladding_mm >= 30.0 and car.dust_mg_m3 > 5.0
+    assert result.reason == "lip_ambiguous"
+    assert "from the recipe's nominal" in result.detail

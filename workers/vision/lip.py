@@ -23,7 +23,13 @@ from scipy.ndimage import gaussian_filter1d
 from scipy.special import ndtr
 
 from workers.vision.edges import (
-    SATURATION_DN, clipped_edge_offsets, derivative, peak_subsample, pixels_near_curve, sample_bilinear, sample_coarse,
+    SATURATION_DN,
+    clipped_edge_offsets,
+    derivative,
+    peak_subsample,
+    pixels_near_curve,
+    sample_bilinear,
+    sample_coarse,
 )
 from workers.vision.geometry import Camera
 from workers.vision.result import Rejected
@@ -52,6 +58,8 @@ MIN_STEP_RATIO = 1.2  # the lip is at least this much brighter than the well bel
 FAINT_STEP_DN, FAINT_STEP_RATIO = 4.0, 1.3  # or a fainter step, brighter in ratio,
 FAINT_STEP_SHARPNESS = 0.95  # and as sharp as a blurred step (the lips found so: 1.05-1.17)
 MAX_LIP_CANDIDATES = 3  # clear steps tried as the lip, lowest first
+FAR_FROM_NOMINAL_MM = 20.0  # a lip further from the nominal than any build scatter (a wrong spring, a wrong edge)
+NEAR_NOMINAL_MM, SHARP_RISE_DN = 15.0, 3.0  # is doubted where a sharp rise of this many grey levels lies this near it
 STRONG_STEP_SHARE = 0.5  # of the strongest step's slope: a step this steep may be the lip, the well lies below it
 MIN_LINE_SHARE = 0.4  # of the lines over the full span, the final curve must hold on this share
 MODEL_AGREEMENT_MM = 0.15  # step-model and derivative lip heights further apart: keep the derivative's
@@ -85,6 +93,10 @@ def black_level(grey: np.ndarray) -> float:
     return float(blocks.min())
 
 
+def _ratio_above_black(dark, bright, black):
+    return (bright - black + LOG_FLOOR_DN) / (np.maximum(dark - black, 0.0) + LOG_FLOOR_DN)
+
+
 def _clear_step(dark, bright, black, sharp_edge=False):
     """Is a rise from `dark` to `bright` clear enough for a lip? Its ratio is taken above the
     frame's black: a haze's veil adds to both sides and would flatten it (13 grey levels at a
@@ -92,8 +104,7 @@ def _clear_step(dark, bright, black, sharp_edge=False):
     MIN_STEP_DN counts; a fainter one only where it is as sharp as the optics make an edge and
     clearly brighter (steps in the well's texture are softer, or fainter in ratio): `sharp_edge`
     says it is (per step, or for all)."""
-    step = bright - dark
-    ratio = (bright - black + LOG_FLOOR_DN) / (np.maximum(dark - black, 0.0) + LOG_FLOOR_DN)
+    step, ratio = bright - dark, _ratio_above_black(dark, bright, black)
     clear = (step >= MIN_STEP_DN) & (ratio >= MIN_STEP_RATIO)
     faint = (step >= FAINT_STEP_DN) & (ratio >= FAINT_STEP_RATIO) & sharp_edge
     return clear | faint
@@ -135,7 +146,7 @@ def find_lip(
     smooth = gaussian_filter1d(central, 3.0 / STEP_MM, mode="nearest")
     blur_mm = max(blur_px * mm_per_px, STEP_MM)
     black = black_level(grey)
-    candidates = _lip_candidates(zs, central, d_central, smooth, blur_mm, sigma_mm, black)
+    candidates, sharp_rises = _lip_candidates(zs, central, d_central, smooth, blur_mm, sigma_mm, black)
     if not candidates:
         raise Rejected("lip_not_found", "no dark-to-bright step above the wheel well")
     # a step in the well's texture may pass for the lip on the central lines and then not be
@@ -143,11 +154,22 @@ def find_lip(
     first_rejection = None
     for z_edge in candidates[:MAX_LIP_CANDIDATES]:
         try:
-            return _lip_from(grey, camera, x_hub, lip_y, zs, central, z_edge, blur_mm, sigma_mm, mm_per_px, blur_px,
-                             level_blur, black)
+            lip = _lip_from(grey, camera, x_hub, lip_y, zs, central, z_edge, blur_mm, sigma_mm, mm_per_px, blur_px,
+                            level_blur, black)
+            break
         except Rejected as exc:
             first_rejection = first_rejection or exc
-    raise first_rejection
+    else:
+        raise first_rejection
+    # far from the nominal, beyond any build scatter, the lip is a wrong spring or a wrong edge:
+    # a cladding's top, where its lower edge, the arch, is lost in a haze (+35 mm on an SUV). A
+    # sharp rise near the nominal, too faint to be chosen, says which it may be: a person should look
+    off_nominal = lip.height_mm - nominal_mm
+    near = sharp_rises[(np.abs(sharp_rises - nominal_mm) <= NEAR_NOMINAL_MM) & (np.abs(sharp_rises - lip.height_mm) > 3.0)]
+    if abs(off_nominal) > FAR_FROM_NOMINAL_MM and near.size:
+        raise Rejected("lip_ambiguous", f"lip found {off_nominal:+.0f} mm from the recipe's nominal, with a faint sharp "
+                                        f"step {near[0] - nominal_mm:+.0f} mm from it")
+    return lip
 
 
 def _lip_from(grey, camera, x_hub, lip_y, zs, central, z_edge, blur_mm, sigma_mm, mm_per_px, blur_px, level_blur,
@@ -363,9 +385,9 @@ def _refit_clipped(grey, camera, xs, x_hub, lip_y, coef, blur_px, mm_per_px):
 
 def _lip_candidates(
     zs: np.ndarray, profile: np.ndarray, d: np.ndarray, smooth: np.ndarray, blur_mm: float, smooth_mm: float, black: float
-) -> list[float]:
+) -> tuple[list[float], np.ndarray]:
     """The clear dark-to-bright steps above the darkest part of the wheel well, lowest first:
-    the lowest is most likely the lip.
+    the lowest is most likely the lip; and where the sharp rises too faint to be chosen are.
 
     Above the lip there may be stronger steps (cladding to paint, the light bar's reflection),
     below it the tyre's lettering; the lip is where the dark well ends. A step counts when the
@@ -376,7 +398,7 @@ def _lip_candidates(
     is_peak[1:-1] = (d[1:-1] >= d[:-2]) & (d[1:-1] > d[2:]) & (d[1:-1] > 0)
     peaks = np.flatnonzero(is_peak)
     if peaks.size == 0:
-        return []
+        return [], np.empty(0)
     strongest = peaks[np.argmax(d[peaks])]
     # the well's darkest part lies below the lowest strong step, not the strongest: under a haze's
     # veil a black cladding above the lip can be darker than the well, and the strongest step
@@ -388,7 +410,7 @@ def _lip_candidates(
     above_lo, above_hi = int(LEVEL_ABOVE_MM[0] / STEP_MM), int(LEVEL_ABOVE_MM[1] / STEP_MM)
     candidates = peaks[(peaks > well) & (peaks <= strongest) & (peaks >= below_lo) & (peaks + above_hi < n)]
     if candidates.size == 0:
-        return []
+        return [], np.empty(0)
     # mean grey level just below and just above each candidate (running sums: many candidates)
     csum = np.concatenate([[0.0], np.cumsum(profile)])
     dark = (csum[candidates - below_hi] - csum[candidates - below_lo]) / (below_lo - below_hi)
@@ -397,7 +419,10 @@ def _lip_candidates(
     # in the well a few mm below the lip sees the lip's rise in its upper window, not under itself
     steepest_possible = (bright - dark) / (np.sqrt(blur_mm**2 + smooth_mm**2) * np.sqrt(2.0 * np.pi))
     sharpness = d[candidates] / np.maximum(steepest_possible, 1e-9)
-    clear = _clear_step(dark, bright, black, sharpness >= FAINT_STEP_SHARPNESS) & (sharpness >= 0.5)
+    sharp = sharpness >= FAINT_STEP_SHARPNESS
+    clear = _clear_step(dark, bright, black, sharp) & (sharpness >= 0.5)
+    faint = ~clear & (bright - dark >= SHARP_RISE_DN) & (_ratio_above_black(dark, bright, black) >= MIN_STEP_RATIO)
+    sharp_rises = zs[candidates[sharp & faint]]
     # each at the steepest peak of its rise, not a shoulder at its foot (haze, a clipped top);
     # only within the blur's reach, a separate step further up (a narrow lip band's top) stays
     # apart. A peak, not any sample: the flank of a band's top a few mm up is steeper than a
@@ -409,7 +434,7 @@ def _lip_candidates(
         z = float(zs[near[np.argmax(d[near])]])
         if z not in steepest:
             steepest.append(z)
-    return steepest
+    return steepest, sharp_rises
 
 
 def _step_design(z: np.ndarray, starts: np.ndarray, sigma: float) -> np.ndarray:
