@@ -2,13 +2,15 @@
 
 Profiles run up vertical lines of the lip plane (Y = wheel plane + lip offset towards the
 camera) at and beside the hub's X, so an edge found at height Z on a profile is the world point
-itself. The lip is the first clear dark-to-bright step above the dark wheel well; a smooth curve
-through the edge points of neighbouring lines gives the height at the hub's X with the noise of
-one line divided down. Each line's edge is finally placed by least squares on a blurred-step
-model of the rise (two steps where a lip band's top lies within reach), which is less noisy than
-a derivative peak and is not pulled by the band. The curve is measured on +-55 mm and, where the
-lines further out (to +-85 mm) agree with it, on the wider span: a parabola through more lines is
-less noisy, but only where the arch is still a parabola that far out.
+itself. The lip is the first clear dark-to-bright step above the dark wheel well (its ratio
+taken above the frame's black, which a haze lifts; the next clear step where one cannot be
+followed along the lip); a smooth curve through the edge points of neighbouring lines gives the
+height at the hub's X with the noise of one line divided down. Each line's edge is finally
+placed by least squares on a blurred-step model of the rise (two steps where a lip band's top
+lies within reach), which is less noisy than a derivative peak and is not pulled by the band.
+The curve is measured on +-55 mm and, where the lines further out (to +-85 mm) agree with it, on
+the wider span: a parabola through more lines is less noisy, but only where the arch is still a
+parabola that far out.
 """
 
 from __future__ import annotations
