@@ -60,15 +60,32 @@ def train(
     threads: Annotated[int, typer.Option("--threads", min=1, help="torch CPU threads")] = 1,
     steps: Annotated[int | None, typer.Option("--steps-per-epoch", min=1, help="default: one pass over --data")] = None,
     progress: Annotated[bool, typer.Option("--progress/--no-progress")] = True,
+    photos: Annotated[list[Path] | None, typer.Option("--photos", help="real photographs (YOLO folder or image "
+                                                                       "list), augmented as photographs; repeat "
+                                                                       "for several")] = None,
+    photo_repeat: Annotated[int, typer.Option("--photo-repeat", min=1, help="each --photos image N times per "
+                                                                           "pass")] = 1,
+    strong_squeeze: Annotated[float, typer.Option("--strong-squeeze", min=0.0, max=1.0,
+                                                  help="share of --data samples squeezed horizontally to "
+                                                       "--strong-squeeze-min..0.6 (log-uniform)")] = 0.0,
+    strong_squeeze_min: Annotated[float, typer.Option("--strong-squeeze-min", min=0.05, max=0.6)] = 0.3,
+    init: Annotated[Path | None, typer.Option("--init", help="start from this model (model.pt or ONNX) "
+                                                             "instead of from scratch")] = None,
+    freeze_bn: Annotated[bool, typer.Option("--freeze-bn/--train-bn", help="keep --init's batch-norm "
+                                                                           "statistics")] = False,
 ) -> None:
-    """Train from scratch on CPU with the paper's augmentations (+ blur, noise, dust); export to ONNX."""
+    """Train on CPU with the paper's augmentations (+ blur, noise, dust); export to ONNX."""
     import numpy as np
 
     _need_torch()
+    from detector.data import Augmentation
     from detector.train import ONNX_FILE, TrainConfig
     from detector.train import train as run_train
 
+    if init is not None and not init.is_file():
+        fail(f"--init {init}: no such file")
     items = _load(data, "train")
+    photo_items = _load(photos, "train") if photos else []
     if val:
         val_items = _load(val, "val")
     elif any(_has_split(d, "val") for d in data):
@@ -82,10 +99,17 @@ def train(
         items = [items[i] for i in sorted(order[n_val:])]
     if not items or not val_items:
         fail("--data/--val: no labelled images to train or validate on")
-    typer.echo(f"training on {len(items)} images, validating on {len(val_items)}")
+    typer.echo(f"training on {len(items)} images + {len(photo_items)} photographs x {photo_repeat}, "
+               f"validating on {len(val_items)}")
     config = TrainConfig(epochs=epochs, batch=batch, lr=lr, patience=patience, seed=seed, width=width,
-                         threads=threads, steps_per_epoch=steps, progress=progress)
-    result = run_train(items, val_items, out, config, echo=typer.echo)
+                         threads=threads, steps_per_epoch=steps, progress=progress, photo_repeat=photo_repeat,
+                         twin_aug=Augmentation(strong_squeeze_p=strong_squeeze,
+                                               strong_squeeze_range=(strong_squeeze_min, 0.6)),
+                         init=init, freeze_bn=freeze_bn)
+    try:
+        result = run_train(items, val_items, out, config, echo=typer.echo, photo_items=photo_items)
+    except ValueError as exc:
+        fail(str(exc))
     typer.echo(f"best epoch {result['best_epoch']} (validation loss {result['best_val_loss']:.4f}); "
                f"wrote {out / ONNX_FILE}")
 

@@ -125,17 +125,43 @@ def to_input(item: LabelledImage) -> tuple[np.ndarray, np.ndarray, Letterbox]:
 
 
 # --- augmentation (the paper's flip, +-10 deg rotation, +-20 % brightness; blur, noise, dust) -----
-def augment(image: np.ndarray, boxes: np.ndarray, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+@dataclass(frozen=True)
+class Augmentation:
+    """The random geometry and exposure of `augment`. The defaults are the twin frames' (what the
+    shipped detector trained with); `PHOTO_AUGMENTATION` is the one for real photographs."""
+
+    scale_p: float = 0.5  # share of samples scaled, log-uniform in scale_range
+    scale_range: tuple[float, float] = (0.35, 1.15)
+    squeeze_p: float = 0.25  # share of samples squeezed horizontally, uniform in squeeze_range
+    squeeze_range: tuple[float, float] = (0.6, 1.0)
+    strong_squeeze_p: float = 0.0  # share (of all samples) squeezed log-uniform in strong_squeeze_range instead
+    strong_squeeze_range: tuple[float, float] = (0.3, 0.6)
+    exposure_p: float = 0.0  # share given a gamma, contrast and over-exposure (clipping) change
+
+
+# photographs are already small and oblique (rims 0.15-0.4 as wide as high, 50-100 input px
+# high): their own scale, stretched or squeezed further, and the exposure of another day
+PHOTO_AUGMENTATION = Augmentation(scale_p=0.5, scale_range=(0.7, 1.3), squeeze_p=0.5, squeeze_range=(0.7, 1.5),
+                                  exposure_p=0.6)
+
+
+def augment(image: np.ndarray, boxes: np.ndarray, rng: np.random.Generator,
+            aug: Augmentation = Augmentation()) -> tuple[np.ndarray, np.ndarray]:
     """A randomly altered copy of a letterboxed input and its boxes (input px).
 
     The boxes are of rim discs, i.e. ellipses with axes along the image axes, so a rotated
-    and scaled box is the box of the rotated ellipse, exactly.
+    and scaled box is the box of the rotated ellipse, exactly. With the default `aug` the
+    random draws are those of the shipped detector's training.
     """
     h, w = image.shape
     angle = np.deg2rad(rng.uniform(-10.0, 10.0))
     # other stations and real photographs show the rim smaller and, seen obliquely, narrower
-    scale = float(np.exp(rng.uniform(np.log(0.35), np.log(1.15)))) if rng.random() < 0.5 else 1.0
-    squeeze = rng.uniform(0.6, 1.0) if rng.random() < 0.25 else 1.0
+    lo, hi = aug.scale_range
+    scale = float(np.exp(rng.uniform(np.log(lo), np.log(hi)))) if rng.random() < aug.scale_p else 1.0
+    squeeze = rng.uniform(*aug.squeeze_range) if rng.random() < aug.squeeze_p else 1.0
+    if aug.strong_squeeze_p > 0 and rng.random() < aug.strong_squeeze_p:
+        lo, hi = aug.strong_squeeze_range
+        squeeze = float(np.exp(rng.uniform(np.log(lo), np.log(hi))))
     rot = np.array([[np.cos(angle), np.sin(angle)], [-np.sin(angle), np.cos(angle)]])
     lin = scale * rot @ np.diag([squeeze, 1.0])
     centre = np.array([rng.uniform(0.3, 0.7) * w, rng.uniform(0.3, 0.7) * h])
@@ -158,6 +184,13 @@ def augment(image: np.ndarray, boxes: np.ndarray, rng: np.random.Generator) -> t
     boxes = np.array(new_boxes).reshape(-1, 4)
 
     img = out.astype(np.float32) * rng.uniform(0.8, 1.2)
+    if aug.exposure_p > 0 and rng.random() < aug.exposure_p:
+        # another exposure: gamma 0.5-2, contrast 0.6-1.4 about mid-grey, gain up to 2.5 (clipping)
+        img = 255.0 * (np.clip(img, 0, 255) / 255.0) ** float(np.exp(rng.uniform(np.log(0.5), np.log(2.0))))
+        img = (img - 128.0) * rng.uniform(0.6, 1.4) + 128.0
+        if rng.random() < 0.5:
+            img = img * rng.uniform(1.3, 2.5)
+        img = np.clip(img, 0, 255)
     if rng.random() < 0.3:
         img = cv2.GaussianBlur(img, (0, 0), rng.uniform(0.3, 1.5))
     if rng.random() < 0.2:  # motion blur along the line (a moving car)

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from detector.data import LabelledImage, augment, to_input
+from detector.data import PHOTO_AUGMENTATION, Augmentation, LabelledImage, augment, to_input
 from detector.metrics import detection_report, json_safe
 from detector.model import ExportedHubNet, HubNet, box_loss, focal_loss, targets
 from workers.vision.detector import INPUT_HEIGHT, INPUT_WIDTH, MIN_SCORE, Letterbox, decode
@@ -33,18 +33,24 @@ class TrainConfig:
     threads: int = 1
     steps_per_epoch: int | None = None  # None: one pass over the training images
     progress: bool = True
+    twin_aug: Augmentation = Augmentation()  # the augmentation of the --data frames
+    photo_aug: Augmentation = PHOTO_AUGMENTATION  # the augmentation of the --photos frames
+    photo_repeat: int = 1  # each --photos frame this many times per pass
+    init: Path | None = None  # start from this model (model.pt or an exported ONNX file), not from scratch
+    freeze_bn: bool = False  # keep the batch-norm statistics of `init` (fine-tuning)
 
 
 def _seed(seed: int) -> None:
     torch.manual_seed(seed)  # augmentation and splits draw from their own numpy generators
 
 
-def _batch(inputs: list[tuple[np.ndarray, np.ndarray]], index: np.ndarray, rng: np.random.Generator | None):
+def _batch(inputs: list[tuple], index: np.ndarray, rng: np.random.Generator | None):
+    """inputs: (image, boxes) or (image, boxes, Augmentation); rng None: no augmentation."""
     images, boxes = [], []
     for i in index:
-        image, b = inputs[i]
+        image, b = inputs[i][:2]
         if rng is not None:
-            image, b = augment(image, b, rng)
+            image, b = augment(image, b, rng, *inputs[i][2:])
         images.append(image)
         boxes.append(torch.as_tensor(b, dtype=torch.float32))
     x = torch.from_numpy(np.stack(images)[:, None].astype(np.float32) / 255.0)
@@ -72,7 +78,6 @@ def validate(net: HubNet, inputs: list[tuple[np.ndarray, np.ndarray]], scales: l
             found, scores = decode(heat[k, 0].numpy(), pred[k].numpy())
             preds.append((scales[i].to_full(found), scores))
             truths.append(scales[i].to_full(inputs[i][1]))
-    net.train()
     report = detection_report(preds, truths, MIN_SCORE)
     report["loss"] = sum(losses) / len(inputs)
     return report
@@ -89,9 +94,66 @@ def prepare_inputs(items: list[LabelledImage], progress: bool) -> tuple[list, li
     return inputs, scales
 
 
+def init_from_onnx(net: HubNet, path: Path) -> HubNet:
+    """Load an exported file's weights into `net`. Export folds each batch norm into its conv, so
+    the conv takes the folded weights and its batch norm becomes the identity plus the folded bias
+    (unit scale, zero mean, unit variance): the same function, to be fine-tuned with frozen
+    batch-norm statistics."""
+    import onnx
+    from onnx import numpy_helper
+
+    model = onnx.load(str(path))
+    weights = {t.name: numpy_helper.to_array(t) for t in model.graph.initializer}
+    convs = [node for node in model.graph.node if node.op_type == "Conv"]
+    state = net.state_dict()
+    named = {"net.lat16", "net.lat32", "net.score", "net.sides"}
+    folded = [m for m in net.modules() if isinstance(m, torch.nn.Sequential) and len(m) == 3
+              and isinstance(m[0], torch.nn.Conv2d) and isinstance(m[1], torch.nn.BatchNorm2d)]
+    plain = [c for c in convs if not c.input[1].rsplit(".", 1)[0] in named]
+    if len(plain) != len(folded):
+        raise ValueError(f"{path}: {len(plain)} folded convolutions, the network has {len(folded)}")
+    names = {id(m): n for n, m in net.named_modules()}
+    for node, block in zip(plain, folded):
+        prefix = names[id(block)]
+        w, b = weights[node.input[1]], weights[node.input[2]]
+        if tuple(state[f"{prefix}.0.weight"].shape) != w.shape:
+            raise ValueError(f"{path}: {node.input[1]} is {w.shape}, {prefix} wants {tuple(state[f'{prefix}.0.weight'].shape)}")
+        eps = block[1].eps
+        state[f"{prefix}.0.weight"] = torch.from_numpy(w.copy())
+        state[f"{prefix}.1.weight"] = torch.ones_like(state[f"{prefix}.1.weight"])
+        state[f"{prefix}.1.bias"] = torch.from_numpy(b.copy())
+        state[f"{prefix}.1.running_mean"] = torch.zeros_like(state[f"{prefix}.1.running_mean"])
+        state[f"{prefix}.1.running_var"] = torch.full_like(state[f"{prefix}.1.running_var"], 1.0 - eps)
+    for name in named:
+        for kind in ("weight", "bias"):
+            key = f"{name}.{kind}"
+            state[key[4:]] = torch.from_numpy(weights[key].copy())
+    net.load_state_dict(state)
+    return net
+
+
+def _initial_net(config: TrainConfig) -> HubNet:
+    if config.init is None:
+        return HubNet(config.width)
+    if Path(config.init).suffix == ".onnx":
+        return init_from_onnx(HubNet(config.width), Path(config.init))
+    return load_checkpoint(Path(config.init))
+
+
+def _train_mode(net: HubNet, freeze_bn: bool) -> None:
+    net.train()
+    if freeze_bn:
+        for m in net.modules():
+            if isinstance(m, torch.nn.BatchNorm2d):
+                m.eval()
+
+
 def train(train_items: list[LabelledImage], val_items: list[LabelledImage], out: Path, config: TrainConfig,
-          echo=print) -> dict:
-    """Train, keep the checkpoint of the best validation loss, export it to ONNX; the history."""
+          echo=print, photo_items: list[LabelledImage] = ()) -> dict:
+    """Train, keep the checkpoint of the best validation loss, export it to ONNX; the history.
+
+    `train_items` take config.twin_aug; `photo_items` (real photographs), each config.photo_repeat
+    times per pass, take config.photo_aug."""
     from tqdm import tqdm
 
     torch.set_num_threads(config.threads)
@@ -99,8 +161,15 @@ def train(train_items: list[LabelledImage], val_items: list[LabelledImage], out:
     rng = np.random.default_rng(config.seed)
     out.mkdir(parents=True, exist_ok=True)
     train_inputs, _ = prepare_inputs(train_items, config.progress)
+    train_inputs = [(image, boxes, config.twin_aug) for image, boxes in train_inputs]
+    if photo_items:
+        photos, _ = prepare_inputs(list(photo_items), config.progress)
+        train_inputs += [(image, boxes, config.photo_aug) for image, boxes in photos] * config.photo_repeat
     val_inputs, val_scales = prepare_inputs(val_items, config.progress)
-    net = HubNet(config.width)
+    net = _initial_net(config)
+    if net.stem[0][0].out_channels != config.width // 2:
+        raise ValueError(f"{config.init}: a network of another width than {config.width}")
+    _train_mode(net, config.freeze_bn)
     steps = config.steps_per_epoch or math.ceil(len(train_inputs) / config.batch)
     optimiser = torch.optim.AdamW(net.parameters(), lr=config.lr, weight_decay=config.weight_decay)
     schedule = torch.optim.lr_scheduler.OneCycleLR(optimiser, config.lr, total_steps=config.epochs * steps, pct_start=0.1)
@@ -122,6 +191,7 @@ def train(train_items: list[LabelledImage], val_items: list[LabelledImage], out:
             running.append(loss.item())
             bar.set_postfix(loss=f"{np.mean(running[-20:]):.3f}")
         val = validate(net, val_inputs, val_scales)
+        _train_mode(net, config.freeze_bn)
         row = {"epoch": epoch, "train_loss": float(np.mean(running)), "val_loss": val["loss"], "val_map50": val["map50"],
                "val_map50_95": val["map50_95"], "val_recall": val["recall"],
                "val_center_error_px": val["center_error_px"], "seconds": time.perf_counter() - t0}

@@ -11,7 +11,7 @@ import pytest
 from typer.testing import CliRunner
 
 from detector.calibrate import fit_box_offsets, write_box_offsets
-from detector.data import DataError, augment, load_source, parse_yolo_label
+from detector.data import PHOTO_AUGMENTATION, Augmentation, DataError, augment, load_source, parse_yolo_label
 from detector.metrics import average_precision, detection_report
 from sim.catalog import MODELS, default_station
 from wheelarch.cli import app
@@ -320,14 +320,16 @@ def test_yolo_labels_and_data_yaml_layout(tmp_path):
         load_source(tmp_path / "data.yaml", "test")
 
 
-def test_augmented_boxes_stay_on_the_rim():
+@pytest.mark.parametrize("aug", [Augmentation(), Augmentation(strong_squeeze_p=1.0), PHOTO_AUGMENTATION],
+                         ids=["twin", "strong-squeeze", "photo"])
+def test_augmented_boxes_stay_on_the_rim(aug):
     """A bright disc: after the random flip/rotation/scale, its box is where the disc went."""
     image = np.zeros((240, 320), np.uint8)
     cv2.circle(image, (150, 110), 50, 200, -1)
     box = np.array([[100, 60, 200, 160]], float)
     rng = np.random.default_rng(3)
     for _ in range(10):
-        out, boxes = augment(image, box, rng)
+        out, boxes = augment(image, box, rng, aug)
         mask = (cv2.GaussianBlur(out, (0, 0), 2) > 100).astype(np.uint8)
         _, _, stats, _ = cv2.connectedComponentsWithStats(mask)
         x, y, w, h, _ = stats[1 + np.argmax(stats[1:, 4])]  # the disc, not a dust speck
@@ -335,7 +337,34 @@ def test_augmented_boxes_stay_on_the_rim():
         assert np.abs(boxes - found).max() < 2.5, (boxes, found)
 
 
+def test_strong_squeeze_makes_the_rim_narrow():
+    image = np.zeros((240, 320), np.uint8)
+    box = np.array([[100, 60, 200, 160]], float)
+    rng = np.random.default_rng(0)
+    ratios = []
+    for _ in range(20):
+        _, boxes = augment(image, box, rng, Augmentation(strong_squeeze_p=1.0, strong_squeeze_range=(0.3, 0.6)))
+        if len(boxes) and (boxes[0, [0, 2]] > -0.5).all() and (boxes[0, [0, 2]] < 319.5).all():
+            ratios.append((boxes[0, 2] - boxes[0, 0]) / (boxes[0, 3] - boxes[0, 1]))
+    assert ratios and 0.25 < min(ratios) and max(ratios) < 0.75  # +-10 deg rotation widens a narrow box a little
+
+
 # --- training ---------------------------------------------------------------------------------
+def test_a_model_initialised_from_its_onnx_file_computes_the_same_maps():
+    import onnxruntime as ort
+    import torch
+
+    from detector.model import ExportedHubNet, HubNet
+    from detector.train import init_from_onnx
+
+    net = init_from_onnx(HubNet(16), DEFAULT_DETECTOR_MODEL).eval()
+    x = torch.rand(2, 1, 240, 320, generator=torch.Generator().manual_seed(0))
+    with torch.no_grad():
+        scores, boxes = ExportedHubNet(net).eval()(x)
+    want = ort.InferenceSession(str(DEFAULT_DETECTOR_MODEL)).run(None, {"image": x.numpy()})
+    assert np.abs(scores.numpy() - want[0]).max() < 1e-5 and np.abs(boxes.numpy() - want[1]).max() < 1e-3
+
+
 def test_a_few_training_steps_lower_the_loss_and_export_runs(field_set, tmp_path):
     from detector.train import ONNX_FILE, TrainConfig, train
 
