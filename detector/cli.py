@@ -176,6 +176,10 @@ def evaluate_cmd(
                                                                         "(default: the localiser's)")] = None,
     json_out: Annotated[Path | None, typer.Option("--json", help="write the report as JSON here")] = None,
     progress: Annotated[bool, typer.Option("--progress/--no-progress")] = True,
+    second_stage: Annotated[Path | None, typer.Option("--second-stage", help="a second ONNX model run beside "
+                                                                            "--model (CascadeDetector), e.g. "
+                                                                            "workers/vision/models/"
+                                                                            "hub_detector_photos.onnx")] = None,
 ) -> None:
     """mAP@0.5, mAP@0.5:0.95, recall, hub-centre error (full-res px), ms per frame on one core."""
     import cv2
@@ -193,11 +197,13 @@ def evaluate_cmd(
     if not items:
         fail("--data: no images")
     try:
-        detector = load_hub_detector(model or DEFAULT_DETECTOR_MODEL)
+        detector = load_hub_detector(model or DEFAULT_DETECTOR_MODEL, second_stage)
     except InputFileError as exc:
         fail(str(exc))
     report = evaluate(detector, items, MIN_SCORE if min_score is None else min_score, progress=progress)
     report["model"] = str(model or DEFAULT_DETECTOR_MODEL)
+    if second_stage is not None:
+        report["second_stage"] = str(second_stage)
     typer.echo(format_report(report))
     if json_out is not None:
         json_out.parent.mkdir(parents=True, exist_ok=True)

@@ -162,6 +162,47 @@ def test_box_calibration_is_fitted_stored_in_the_model_and_subtracted(tmp_path):
     assert boxes[0] == pytest.approx(item.boxes[0], abs=1e-3)
 
 
+class FixedDetector:
+    """Answers fixed boxes and scores; remembers whether it was asked to mirror."""
+
+    def __init__(self, boxes, scores):
+        self.boxes, self.scores = np.asarray(boxes, float).reshape(-1, 4), np.asarray(scores, float)
+        self.mirror = None
+
+    def detect(self, grey, min_peak=0.05, mirror=True):
+        self.mirror = mirror
+        keep = self.scores >= min_peak
+        return self.boxes[keep], self.scores[keep]
+
+
+RIM_A, RIM_B, RIM_C = [100, 100, 140, 220], [400, 100, 440, 220], [700, 100, 740, 220]
+NEAR_A = [102, 98, 141, 223]  # the same rim as RIM_A, a little off
+
+
+def test_the_cascade_keeps_the_first_models_sure_box_first():
+    from workers.vision.detector import CascadeDetector
+
+    first = FixedDetector([RIM_A, RIM_B], [0.6, 0.3])
+    second = FixedDetector([NEAR_A, RIM_C, RIM_B], [0.9, 0.7, 0.2])
+    boxes, scores = CascadeDetector(first, second, switch=0.5).detect(np.zeros((10, 10), np.uint8))
+    # RIM_A as the first model gave it; the second's copy of it dropped; then the rest, best first
+    assert boxes.tolist() == [RIM_A, RIM_C, RIM_B] and scores.tolist() == [0.6, 0.7, 0.3]
+    assert second.mirror is False  # one pass of the second model
+    boxes, scores = CascadeDetector(first, second, switch=0.5).detect(np.zeros((10, 10), np.uint8), min_peak=0.5)
+    assert boxes.tolist() == [RIM_A, RIM_C] and scores.tolist() == [0.6, 0.7]
+
+
+def test_where_the_first_model_is_unsure_the_second_finds_the_rim():
+    from workers.vision.detector import CascadeDetector
+
+    first = FixedDetector([RIM_A], [0.4])
+    second = FixedDetector([NEAR_A], [0.8])
+    boxes, scores = CascadeDetector(first, second, switch=0.5).detect(np.zeros((10, 10), np.uint8))
+    assert boxes.tolist() == [NEAR_A] and scores.tolist() == [0.8]  # the first's weaker copy suppressed
+    boxes, scores = CascadeDetector(FixedDetector([], []), second).detect(np.zeros((10, 10), np.uint8))
+    assert boxes.tolist() == [NEAR_A]
+
+
 def test_nms_keeps_the_best_of_overlapping_boxes():
     boxes = np.array([[0, 0, 10, 10], [1, 0, 11, 10], [20, 20, 30, 30]], float)
     assert nms(boxes, np.array([0.8, 0.9, 0.5])).tolist() == [1, 2]

@@ -13,20 +13,34 @@ from workers.vision.hub import ClassicalHubLocaliser, HubLocaliser
 
 LOCALISERS = ("detector", "classical")
 DEFAULT_DETECTOR_MODEL = Path(__file__).resolve().parent / "vision" / "models" / "hub_detector.onnx"
+# a second stage for the shipped detector: a model tuned on real photographs, run beside it
+# (workers/vision/detector.py CascadeDetector); opt-in, the pipeline runs the first model alone
+PHOTO_SECOND_STAGE_MODEL = DEFAULT_DETECTOR_MODEL.with_name("hub_detector_photos.onnx")
 
 
-def make_localiser(name: str = "detector", model_path: str | Path | None = None) -> HubLocaliser:
-    """'detector' (the shipped or given ONNX model, classical fallback) or 'classical'."""
+def make_localiser(name: str = "detector", model_path: str | Path | None = None,
+                   second_stage: str | Path | None = None) -> HubLocaliser:
+    """'detector' (the shipped or given ONNX model, with second_stage: a CascadeDetector; classical
+    fallback) or 'classical'."""
     if name == "classical":
         return ClassicalHubLocaliser()
     if name != "detector":
         raise ValueError(f"unknown localiser '{name}' (expected one of {', '.join(LOCALISERS)})")
     from workers.vision.detector import DetectorHubLocaliser
 
-    return DetectorHubLocaliser(load_hub_detector(model_path or DEFAULT_DETECTOR_MODEL), ClassicalHubLocaliser())
+    return DetectorHubLocaliser(load_hub_detector(model_path or DEFAULT_DETECTOR_MODEL, second_stage),
+                                ClassicalHubLocaliser())
 
 
-def load_hub_detector(path: str | Path):
+def load_hub_detector(path: str | Path, second_stage: str | Path | None = None):
+    """The ONNX detector; with second_stage (an ONNX file) a CascadeDetector of the two."""
+    from workers.vision.detector import CascadeDetector
+
+    first = _load_one(path)
+    return first if second_stage is None else CascadeDetector(first, _load_one(second_stage))
+
+
+def _load_one(path: str | Path):
     from workers.vision.detector import HubDetector
 
     path = Path(path)

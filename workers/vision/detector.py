@@ -174,20 +174,69 @@ class HubDetector:
         offsets = session.get_modelmeta().custom_metadata_map.get(BOX_OFFSETS_KEY)
         return cls(session, json.loads(offsets) if offsets else (0.0, 0.0, 0.0, 0.0))
 
-    def detect(self, grey: np.ndarray, min_peak: float = PEAK_SCORE) -> tuple[np.ndarray, np.ndarray]:
+    def detect(self, grey: np.ndarray, min_peak: float = PEAK_SCORE, mirror: bool = True) -> tuple[np.ndarray, np.ndarray]:
         """Boxes (K, 4) in full-resolution pixels and their scores, best first.
 
         The frame and its mirror image go through the network together; the mirror's maps,
         flipped back onto the frame's grid, are decoded with the frame's as a second view,
-        which halves the network's left/right bias for one more pass.
+        which halves the network's left/right bias for one more pass (mirror=False: the frame alone).
         """
         small, lb = letterbox(grey)
-        batch = np.stack([small, small[:, ::-1]])[:, None].astype(np.float32) / 255.0
+        batch = np.stack([small, small[:, ::-1]] if mirror else [small])[:, None].astype(np.float32) / 255.0
         heatmap, boxes = self.session.run(None, {self.input_name: batch})
-        mirror_heatmap, mirror_boxes = unmirror(heatmap[1, 0], boxes[1])
-        views = np.stack([heatmap[0, 0], mirror_heatmap]), np.stack([boxes[0], mirror_boxes])
+        if mirror:
+            mirror_heatmap, mirror_boxes = unmirror(heatmap[1, 0], boxes[1])
+            views = np.stack([heatmap[0, 0], mirror_heatmap]), np.stack([boxes[0], mirror_boxes])
+        else:
+            views = heatmap[0, 0], boxes[0]
         found, scores = decode(*views, min_peak)
         return lb.to_full(found - self.box_offsets), scores
+
+
+class CascadeDetector:
+    """Two models on every frame: `first` (the twin-accurate one, frame and mirror image) and
+    `second` (a model tuned on real photographs, the frame alone: one network pass more).
+
+    The first model's boxes that score `switch` or more come first, as it alone gives them; then
+    the other boxes of both, best first, without those overlapping one of the first model's sure
+    boxes (IoU > OVERLAP_IOU: the same rim) and non-maximum-suppressed among themselves. A frame
+    the first model is sure of keeps its answer (the localiser takes the first plausible box); a
+    rim it is unsure of, or misses, is the second model's to find.
+    """
+
+    OVERLAP_IOU = 0.3
+
+    def __init__(self, first: HubDetector, second: HubDetector, switch: float = MIN_SCORE,
+                 second_mirror: bool = False) -> None:
+        self.first, self.second, self.switch, self.second_mirror = first, second, switch, second_mirror
+
+    @property
+    def session(self):  # the first model's, for what reads one model (its box calibration)
+        return self.first.session
+
+    @property
+    def box_offsets(self) -> np.ndarray:
+        return self.first.box_offsets
+
+    def detect(self, grey: np.ndarray, min_peak: float = PEAK_SCORE) -> tuple[np.ndarray, np.ndarray]:
+        """Boxes (K, 4) in full-resolution pixels and their scores: the first model's sure boxes
+        first (best first), then the rest, best first."""
+        peak = min(min_peak, PEAK_SCORE)
+        boxes1, scores1 = self.first.detect(grey, peak)
+        boxes2, scores2 = self.second.detect(grey, peak, mirror=self.second_mirror)
+        sure = scores1 >= self.switch
+        rest_boxes = np.concatenate([boxes1[~sure], boxes2]).reshape(-1, 4)
+        rest_scores = np.concatenate([scores1[~sure], scores2])
+        if sure.any() and len(rest_boxes):
+            apart = box_iou(boxes1[sure], rest_boxes).reshape(int(sure.sum()), -1).max(axis=0) <= self.OVERLAP_IOU
+            rest_boxes, rest_scores = rest_boxes[apart], rest_scores[apart]
+        if len(rest_boxes):
+            keep = nms(rest_boxes, rest_scores)
+            rest_boxes, rest_scores = rest_boxes[keep], rest_scores[keep]
+        boxes = np.concatenate([boxes1[sure], rest_boxes]).reshape(-1, 4)
+        scores = np.concatenate([scores1[sure], rest_scores])
+        keep = scores >= min_peak
+        return boxes[keep], scores[keep]
 
 
 def circle_box(camera: Camera, x_mm: float, z_mm: float, radius_mm: float, plane_y: float = 0.0) -> np.ndarray:
