@@ -169,7 +169,7 @@ class FixedDetector:
         self.boxes, self.scores = np.asarray(boxes, float).reshape(-1, 4), np.asarray(scores, float)
         self.mirror = None
 
-    def detect(self, grey, min_peak=0.05, mirror=True):
+    def detect_input(self, small, lb, min_peak=0.05, mirror=True):
         self.mirror = mirror
         keep = self.scores >= min_peak
         return self.boxes[keep], self.scores[keep]
@@ -184,12 +184,30 @@ def test_the_cascade_keeps_the_first_models_sure_box_first():
 
     first = FixedDetector([RIM_A, RIM_B], [0.6, 0.3])
     second = FixedDetector([NEAR_A, RIM_C, RIM_B], [0.9, 0.7, 0.2])
-    boxes, scores = CascadeDetector(first, second, switch=0.5).detect(np.zeros((10, 10), np.uint8))
+    boxes, scores = CascadeDetector(first, second, switch=0.5).detect(np.zeros((24, 32), np.uint8))
     # RIM_A as the first model gave it; the second's copy of it dropped; then the rest, best first
     assert boxes.tolist() == [RIM_A, RIM_C, RIM_B] and scores.tolist() == [0.6, 0.7, 0.3]
     assert second.mirror is False  # one pass of the second model
-    boxes, scores = CascadeDetector(first, second, switch=0.5).detect(np.zeros((10, 10), np.uint8), min_peak=0.5)
+    boxes, scores = CascadeDetector(first, second, switch=0.5).detect(np.zeros((24, 32), np.uint8), min_peak=0.5)
     assert boxes.tolist() == [RIM_A, RIM_C] and scores.tolist() == [0.6, 0.7]
+
+
+def test_for_one_rim_the_second_model_runs_only_where_the_first_is_unsure():
+    from workers.vision.detector import CascadeDetector
+
+    class Counting(FixedDetector):
+        calls = 0
+
+        def detect_input(self, *args, **kwargs):
+            self.calls += 1
+            return super().detect_input(*args, **kwargs)
+
+    grey = np.zeros((24, 32), np.uint8)
+    second = Counting([RIM_C], [0.9])
+    boxes, _ = CascadeDetector(FixedDetector([RIM_A], [0.6]), second).detect(grey, one_rim=True)
+    assert boxes.tolist() == [RIM_A] and second.calls == 0
+    boxes, _ = CascadeDetector(FixedDetector([RIM_A], [0.4]), second).detect(grey, one_rim=True)
+    assert boxes.tolist() == [RIM_C, RIM_A] and second.calls == 1
 
 
 def test_where_the_first_model_is_unsure_the_second_finds_the_rim():
@@ -197,9 +215,9 @@ def test_where_the_first_model_is_unsure_the_second_finds_the_rim():
 
     first = FixedDetector([RIM_A], [0.4])
     second = FixedDetector([NEAR_A], [0.8])
-    boxes, scores = CascadeDetector(first, second, switch=0.5).detect(np.zeros((10, 10), np.uint8))
+    boxes, scores = CascadeDetector(first, second, switch=0.5).detect(np.zeros((24, 32), np.uint8))
     assert boxes.tolist() == [NEAR_A] and scores.tolist() == [0.8]  # the first's weaker copy suppressed
-    boxes, scores = CascadeDetector(FixedDetector([], []), second).detect(np.zeros((10, 10), np.uint8))
+    boxes, scores = CascadeDetector(FixedDetector([], []), second).detect(np.zeros((24, 32), np.uint8))
     assert boxes.tolist() == [NEAR_A]
 
 

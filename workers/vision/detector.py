@@ -181,7 +181,11 @@ class HubDetector:
         flipped back onto the frame's grid, are decoded with the frame's as a second view,
         which halves the network's left/right bias for one more pass (mirror=False: the frame alone).
         """
-        small, lb = letterbox(grey)
+        return self.detect_input(*letterbox(grey), min_peak, mirror)
+
+    def detect_input(self, small: np.ndarray, lb: Letterbox, min_peak: float = PEAK_SCORE,
+                     mirror: bool = True) -> tuple[np.ndarray, np.ndarray]:
+        """detect() of a frame already letterboxed (small, lb = letterbox(grey))."""
         batch = np.stack([small, small[:, ::-1]] if mirror else [small])[:, None].astype(np.float32) / 255.0
         heatmap, boxes = self.session.run(None, {self.input_name: batch})
         if mirror:
@@ -218,12 +222,19 @@ class CascadeDetector:
     def box_offsets(self) -> np.ndarray:
         return self.first.box_offsets
 
-    def detect(self, grey: np.ndarray, min_peak: float = PEAK_SCORE) -> tuple[np.ndarray, np.ndarray]:
+    def detect(self, grey: np.ndarray, min_peak: float = PEAK_SCORE,
+               one_rim: bool = False) -> tuple[np.ndarray, np.ndarray]:
         """Boxes (K, 4) in full-resolution pixels and their scores: the first model's sure boxes
-        first (best first), then the rest, best first."""
+        first (best first), then the rest, best first. one_rim (a station frame, one wheel: the
+        localiser's call): where the first model has a sure box, its boxes alone, and the second
+        model does not run."""
         peak = min(min_peak, PEAK_SCORE)
-        boxes1, scores1 = self.first.detect(grey, peak)
-        boxes2, scores2 = self.second.detect(grey, peak, mirror=self.second_mirror)
+        small, lb = letterbox(grey)  # once for both models
+        boxes1, scores1 = self.first.detect_input(small, lb, peak)
+        if one_rim and len(scores1) and scores1[0] >= self.switch:
+            keep = scores1 >= min_peak
+            return boxes1[keep], scores1[keep]
+        boxes2, scores2 = self.second.detect_input(small, lb, peak, mirror=self.second_mirror)
         sure = scores1 >= self.switch
         rest_boxes = np.concatenate([boxes1[~sure], boxes2]).reshape(-1, 4)
         rest_scores = np.concatenate([scores1[~sure], scores2])
@@ -301,7 +312,10 @@ class DetectorHubLocaliser:
         self.min_score = min_score
 
     def locate(self, grey: np.ndarray, camera: Camera, view: RectifiedView, rim_radius_mm: float) -> HubEstimate:
-        boxes, scores = self.detector.detect(grey, min_peak=self.min_score)
+        if isinstance(self.detector, CascadeDetector):  # one wheel a frame: the second model only if needed
+            boxes, scores = self.detector.detect(grey, min_peak=self.min_score, one_rim=True)
+        else:
+            boxes, scores = self.detector.detect(grey, min_peak=self.min_score)
         for box, score in zip(boxes, scores):
             circle = plausible_rim(camera, box, rim_radius_mm)
             if circle is not None:
