@@ -292,6 +292,18 @@ def test_a_plausible_confident_box_answers_as_the_detector(twin_frame):
     assert np.linalg.norm(camera.project(np.array([est.centre_x_mm, 0, est.centre_z_mm])) - line["hub_center_px"]) < 3
 
 
+def test_the_localiser_with_the_photo_second_stage_answers_as_the_shipped_model_on_a_twin_frame(twin_frame):
+    from workers.localisers import PHOTO_SECOND_STAGE_MODEL
+
+    grey, camera, line = twin_frame
+    _, rim = _true_box(line, camera)
+    view = prepare_camera(camera).view
+    alone = make_localiser("detector").locate(grey, camera, view, rim)
+    cascade = make_localiser("detector", second_stage=PHOTO_SECOND_STAGE_MODEL).locate(grey, camera, view, rim)
+    assert cascade.localiser == alone.localiser == "detector"
+    assert (cascade.centre_x_mm, cascade.centre_z_mm, cascade.score) == (alone.centre_x_mm, alone.centre_z_mm, alone.score)
+
+
 @pytest.mark.parametrize("case", ["low_score", "wrong_size", "out_of_range", "nothing"])
 def test_an_unsure_detector_hands_over_to_the_classical_localiser(twin_frame, case):
     grey, camera, line = twin_frame
