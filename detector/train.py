@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -33,7 +33,7 @@ class TrainConfig:
     threads: int = 1
     steps_per_epoch: int | None = None  # None: one pass over the training images
     progress: bool = True
-    twin_aug: Augmentation = Augmentation()  # the augmentation of the --data frames
+    twin_aug: Augmentation = field(default_factory=Augmentation)  # the augmentation of the --data frames
     photo_aug: Augmentation = PHOTO_AUGMENTATION  # the augmentation of the --photos frames
     photo_repeat: int = 1  # each --photos frame this many times per pass
     init: Path | None = None  # start from this model (model.pt or an exported ONNX file), not from scratch
