@@ -11,7 +11,7 @@ import pytest
 from typer.testing import CliRunner
 
 from detector.calibrate import fit_box_offsets, write_box_offsets
-from detector.data import DataError, augment, load_source, parse_yolo_label
+from detector.data import PHOTO_AUGMENTATION, Augmentation, DataError, augment, load_source, parse_yolo_label
 from detector.metrics import average_precision, detection_report
 from sim.catalog import MODELS, default_station
 from wheelarch.cli import app
@@ -162,6 +162,65 @@ def test_box_calibration_is_fitted_stored_in_the_model_and_subtracted(tmp_path):
     assert boxes[0] == pytest.approx(item.boxes[0], abs=1e-3)
 
 
+class FixedDetector:
+    """Answers fixed boxes and scores; remembers whether it was asked to mirror."""
+
+    def __init__(self, boxes, scores):
+        self.boxes, self.scores = np.asarray(boxes, float).reshape(-1, 4), np.asarray(scores, float)
+        self.mirror = None
+
+    def detect_input(self, small, lb, min_peak=0.05, mirror=True):
+        self.mirror = mirror
+        keep = self.scores >= min_peak
+        return self.boxes[keep], self.scores[keep]
+
+
+RIM_A, RIM_B, RIM_C = [100, 100, 140, 220], [400, 100, 440, 220], [700, 100, 740, 220]
+NEAR_A = [102, 98, 141, 223]  # the same rim as RIM_A, a little off
+
+
+def test_the_cascade_keeps_the_first_models_sure_box_first():
+    from workers.vision.detector import CascadeDetector
+
+    first = FixedDetector([RIM_A, RIM_B], [0.6, 0.3])
+    second = FixedDetector([NEAR_A, RIM_C, RIM_B], [0.9, 0.7, 0.2])
+    boxes, scores = CascadeDetector(first, second, switch=0.5).detect(np.zeros((24, 32), np.uint8))
+    # RIM_A as the first model gave it; the second's copy of it dropped; then the rest, best first
+    assert boxes.tolist() == [RIM_A, RIM_C, RIM_B] and scores.tolist() == [0.6, 0.7, 0.3]
+    assert second.mirror is False  # one pass of the second model
+    boxes, scores = CascadeDetector(first, second, switch=0.5).detect(np.zeros((24, 32), np.uint8), min_peak=0.5)
+    assert boxes.tolist() == [RIM_A, RIM_C] and scores.tolist() == [0.6, 0.7]
+
+
+def test_for_one_rim_the_second_model_runs_only_where_the_first_is_unsure():
+    from workers.vision.detector import CascadeDetector
+
+    class Counting(FixedDetector):
+        calls = 0
+
+        def detect_input(self, *args, **kwargs):
+            self.calls += 1
+            return super().detect_input(*args, **kwargs)
+
+    grey = np.zeros((24, 32), np.uint8)
+    second = Counting([RIM_C], [0.9])
+    boxes, _ = CascadeDetector(FixedDetector([RIM_A], [0.6]), second).detect(grey, one_rim=True)
+    assert boxes.tolist() == [RIM_A] and second.calls == 0
+    boxes, _ = CascadeDetector(FixedDetector([RIM_A], [0.4]), second).detect(grey, one_rim=True)
+    assert boxes.tolist() == [RIM_C, RIM_A] and second.calls == 1
+
+
+def test_where_the_first_model_is_unsure_the_second_finds_the_rim():
+    from workers.vision.detector import CascadeDetector
+
+    first = FixedDetector([RIM_A], [0.4])
+    second = FixedDetector([NEAR_A], [0.8])
+    boxes, scores = CascadeDetector(first, second, switch=0.5).detect(np.zeros((24, 32), np.uint8))
+    assert boxes.tolist() == [NEAR_A] and scores.tolist() == [0.8]  # the first's weaker copy suppressed
+    boxes, scores = CascadeDetector(FixedDetector([], []), second).detect(np.zeros((24, 32), np.uint8))
+    assert boxes.tolist() == [NEAR_A]
+
+
 def test_nms_keeps_the_best_of_overlapping_boxes():
     boxes = np.array([[0, 0, 10, 10], [1, 0, 11, 10], [20, 20, 30, 30]], float)
     assert nms(boxes, np.array([0.8, 0.9, 0.5])).tolist() == [1, 2]
@@ -231,6 +290,18 @@ def test_a_plausible_confident_box_answers_as_the_detector(twin_frame):
     est = localiser.locate(grey, camera, prepare_camera(camera).view, rim)
     assert est.localiser == "detector" and est.score == pytest.approx(0.9)
     assert np.linalg.norm(camera.project(np.array([est.centre_x_mm, 0, est.centre_z_mm])) - line["hub_center_px"]) < 3
+
+
+def test_the_localiser_with_the_photo_second_stage_answers_as_the_shipped_model_on_a_twin_frame(twin_frame):
+    from workers.localisers import PHOTO_SECOND_STAGE_MODEL
+
+    grey, camera, line = twin_frame
+    _, rim = _true_box(line, camera)
+    view = prepare_camera(camera).view
+    alone = make_localiser("detector").locate(grey, camera, view, rim)
+    cascade = make_localiser("detector", second_stage=PHOTO_SECOND_STAGE_MODEL).locate(grey, camera, view, rim)
+    assert cascade.localiser == alone.localiser == "detector"
+    assert (cascade.centre_x_mm, cascade.centre_z_mm, cascade.score) == (alone.centre_x_mm, alone.centre_z_mm, alone.score)
 
 
 @pytest.mark.parametrize("case", ["low_score", "wrong_size", "out_of_range", "nothing"])
@@ -320,14 +391,16 @@ def test_yolo_labels_and_data_yaml_layout(tmp_path):
         load_source(tmp_path / "data.yaml", "test")
 
 
-def test_augmented_boxes_stay_on_the_rim():
+@pytest.mark.parametrize("aug", [Augmentation(), Augmentation(strong_squeeze_p=1.0), PHOTO_AUGMENTATION],
+                         ids=["twin", "strong-squeeze", "photo"])
+def test_augmented_boxes_stay_on_the_rim(aug):
     """A bright disc: after the random flip/rotation/scale, its box is where the disc went."""
     image = np.zeros((240, 320), np.uint8)
     cv2.circle(image, (150, 110), 50, 200, -1)
     box = np.array([[100, 60, 200, 160]], float)
     rng = np.random.default_rng(3)
     for _ in range(10):
-        out, boxes = augment(image, box, rng)
+        out, boxes = augment(image, box, rng, aug)
         mask = (cv2.GaussianBlur(out, (0, 0), 2) > 100).astype(np.uint8)
         _, _, stats, _ = cv2.connectedComponentsWithStats(mask)
         x, y, w, h, _ = stats[1 + np.argmax(stats[1:, 4])]  # the disc, not a dust speck
@@ -335,7 +408,34 @@ def test_augmented_boxes_stay_on_the_rim():
         assert np.abs(boxes - found).max() < 2.5, (boxes, found)
 
 
+def test_strong_squeeze_makes_the_rim_narrow():
+    image = np.zeros((240, 320), np.uint8)
+    box = np.array([[100, 60, 200, 160]], float)
+    rng = np.random.default_rng(0)
+    ratios = []
+    for _ in range(20):
+        _, boxes = augment(image, box, rng, Augmentation(strong_squeeze_p=1.0, strong_squeeze_range=(0.3, 0.6)))
+        if len(boxes) and (boxes[0, [0, 2]] > -0.5).all() and (boxes[0, [0, 2]] < 319.5).all():
+            ratios.append((boxes[0, 2] - boxes[0, 0]) / (boxes[0, 3] - boxes[0, 1]))
+    assert ratios and 0.25 < min(ratios) and max(ratios) < 0.75  # +-10 deg rotation widens a narrow box a little
+
+
 # --- training ---------------------------------------------------------------------------------
+def test_a_model_initialised_from_its_onnx_file_computes_the_same_maps():
+    import onnxruntime as ort
+    import torch
+
+    from detector.model import ExportedHubNet, HubNet
+    from detector.train import init_from_onnx
+
+    net = init_from_onnx(HubNet(16), DEFAULT_DETECTOR_MODEL).eval()
+    x = torch.rand(2, 1, 240, 320, generator=torch.Generator().manual_seed(0))
+    with torch.no_grad():
+        scores, boxes = ExportedHubNet(net).eval()(x)
+    want = ort.InferenceSession(str(DEFAULT_DETECTOR_MODEL)).run(None, {"image": x.numpy()})
+    assert np.abs(scores.numpy() - want[0]).max() < 1e-5 and np.abs(boxes.numpy() - want[1]).max() < 1e-3
+
+
 def test_a_few_training_steps_lower_the_loss_and_export_runs(field_set, tmp_path):
     from detector.train import ONNX_FILE, TrainConfig, train
 

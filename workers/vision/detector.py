@@ -174,20 +174,80 @@ class HubDetector:
         offsets = session.get_modelmeta().custom_metadata_map.get(BOX_OFFSETS_KEY)
         return cls(session, json.loads(offsets) if offsets else (0.0, 0.0, 0.0, 0.0))
 
-    def detect(self, grey: np.ndarray, min_peak: float = PEAK_SCORE) -> tuple[np.ndarray, np.ndarray]:
+    def detect(self, grey: np.ndarray, min_peak: float = PEAK_SCORE, mirror: bool = True) -> tuple[np.ndarray, np.ndarray]:
         """Boxes (K, 4) in full-resolution pixels and their scores, best first.
 
         The frame and its mirror image go through the network together; the mirror's maps,
         flipped back onto the frame's grid, are decoded with the frame's as a second view,
-        which halves the network's left/right bias for one more pass.
+        which halves the network's left/right bias for one more pass (mirror=False: the frame alone).
         """
-        small, lb = letterbox(grey)
-        batch = np.stack([small, small[:, ::-1]])[:, None].astype(np.float32) / 255.0
+        return self.detect_input(*letterbox(grey), min_peak, mirror)
+
+    def detect_input(self, small: np.ndarray, lb: Letterbox, min_peak: float = PEAK_SCORE,
+                     mirror: bool = True) -> tuple[np.ndarray, np.ndarray]:
+        """detect() of a frame already letterboxed (small, lb = letterbox(grey))."""
+        batch = np.stack([small, small[:, ::-1]] if mirror else [small])[:, None].astype(np.float32) / 255.0
         heatmap, boxes = self.session.run(None, {self.input_name: batch})
-        mirror_heatmap, mirror_boxes = unmirror(heatmap[1, 0], boxes[1])
-        views = np.stack([heatmap[0, 0], mirror_heatmap]), np.stack([boxes[0], mirror_boxes])
+        if mirror:
+            mirror_heatmap, mirror_boxes = unmirror(heatmap[1, 0], boxes[1])
+            views = np.stack([heatmap[0, 0], mirror_heatmap]), np.stack([boxes[0], mirror_boxes])
+        else:
+            views = heatmap[0, 0], boxes[0]
         found, scores = decode(*views, min_peak)
         return lb.to_full(found - self.box_offsets), scores
+
+
+class CascadeDetector:
+    """Two models on every frame: `first` (the twin-accurate one, frame and mirror image) and
+    `second` (a model tuned on real photographs, the frame alone: one network pass more).
+
+    The first model's boxes that score `switch` or more come first, as it alone gives them; then
+    the other boxes of both, best first, without those overlapping one of the first model's sure
+    boxes (IoU > OVERLAP_IOU: the same rim) and non-maximum-suppressed among themselves. A frame
+    the first model is sure of keeps its answer (the localiser takes the first plausible box); a
+    rim it is unsure of, or misses, is the second model's to find.
+    """
+
+    OVERLAP_IOU = 0.3
+
+    def __init__(self, first: HubDetector, second: HubDetector, switch: float = MIN_SCORE,
+                 second_mirror: bool = False) -> None:
+        self.first, self.second, self.switch, self.second_mirror = first, second, switch, second_mirror
+
+    @property
+    def session(self):  # the first model's, for what reads one model (its box calibration)
+        return self.first.session
+
+    @property
+    def box_offsets(self) -> np.ndarray:
+        return self.first.box_offsets
+
+    def detect(self, grey: np.ndarray, min_peak: float = PEAK_SCORE,
+               one_rim: bool = False) -> tuple[np.ndarray, np.ndarray]:
+        """Boxes (K, 4) in full-resolution pixels and their scores: the first model's sure boxes
+        first (best first), then the rest, best first. one_rim (a station frame, one wheel: the
+        localiser's call): where the first model has a sure box, its boxes alone, and the second
+        model does not run."""
+        peak = min(min_peak, PEAK_SCORE)
+        small, lb = letterbox(grey)  # once for both models
+        boxes1, scores1 = self.first.detect_input(small, lb, peak)
+        if one_rim and len(scores1) and scores1[0] >= self.switch:
+            keep = scores1 >= min_peak
+            return boxes1[keep], scores1[keep]
+        boxes2, scores2 = self.second.detect_input(small, lb, peak, mirror=self.second_mirror)
+        sure = scores1 >= self.switch
+        rest_boxes = np.concatenate([boxes1[~sure], boxes2]).reshape(-1, 4)
+        rest_scores = np.concatenate([scores1[~sure], scores2])
+        if sure.any() and len(rest_boxes):
+            apart = box_iou(boxes1[sure], rest_boxes).reshape(int(sure.sum()), -1).max(axis=0) <= self.OVERLAP_IOU
+            rest_boxes, rest_scores = rest_boxes[apart], rest_scores[apart]
+        if len(rest_boxes):
+            keep = nms(rest_boxes, rest_scores)
+            rest_boxes, rest_scores = rest_boxes[keep], rest_scores[keep]
+        boxes = np.concatenate([boxes1[sure], rest_boxes]).reshape(-1, 4)
+        scores = np.concatenate([scores1[sure], rest_scores])
+        keep = scores >= min_peak
+        return boxes[keep], scores[keep]
 
 
 def circle_box(camera: Camera, x_mm: float, z_mm: float, radius_mm: float, plane_y: float = 0.0) -> np.ndarray:
@@ -252,7 +312,10 @@ class DetectorHubLocaliser:
         self.min_score = min_score
 
     def locate(self, grey: np.ndarray, camera: Camera, view: RectifiedView, rim_radius_mm: float) -> HubEstimate:
-        boxes, scores = self.detector.detect(grey, min_peak=self.min_score)
+        if isinstance(self.detector, CascadeDetector):  # one wheel a frame: the second model only if needed
+            boxes, scores = self.detector.detect(grey, min_peak=self.min_score, one_rim=True)
+        else:
+            boxes, scores = self.detector.detect(grey, min_peak=self.min_score)
         for box, score in zip(boxes, scores):
             circle = plausible_rim(camera, box, rim_radius_mm)
             if circle is not None:
