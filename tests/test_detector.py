@@ -263,7 +263,7 @@ class FixedBoxes:
     def __init__(self, boxes, scores):
         self.boxes, self.scores = np.array(boxes, float).reshape(-1, 4), np.array(scores, float)
 
-    def detect(self, grey, min_peak=0.05):
+    def detect(self, grey, min_peak=0.05, one_rim=False):
         keep = self.scores >= min_peak
         return self.boxes[keep], self.scores[keep]
 

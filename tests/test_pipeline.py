@@ -229,14 +229,19 @@ def _set_frame(seed, scenario, position, code, index):
     return image, car
 
 
+def _measured_set_frame(seed, scenario, position, code, index):
+    image, car = _set_frame(seed, scenario, position, code, index)
+    result = measure_frame(image, prepare_camera(default_station().cameras[position]), MODELS[code], position)
+    return result, car
+
+
 def test_a_faint_lip_under_a_bright_band_is_not_taken_for_the_band():
     """A black car at 150 lux (extreme set, seed 9): a faint lip (33 grey levels) with its band's
     much brighter top 3 mm above. The steepest point near the lip's step lay on the band top's
     flank, and the curve followed the band's top: +3.06 mm. The lip's own derivative peak is kept
     now; where the band's flank swallows it on most lines, the rise's two-step model is followed."""
-    image, car = _set_frame(9, "extreme", "FR", "A", 1)
+    result, car = _measured_set_frame(9, "extreme", "FR", "A", 1)
     assert car.paint_name == "black" and car.lux < 200
-    result = measure_frame(image, prepare_camera(default_station().cameras["FR"]), MODELS["A"], "FR")
     assert result.ok, result.reason
     assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.1
 
@@ -245,8 +250,7 @@ def test_a_black_cars_lit_lip_band_is_contrast_enough():
     """A black car in the lab set (seed 8, 655 lux): the lip is a narrow lit band on a panel as
     dark as the well. Its step was read 2-5 mm above the edge, on the dark panel, and the frame
     rejected as too faint (6.0 grey levels); read where the lip was chosen, it is measured."""
-    image, car = _set_frame(8, "lab", "FL", "A", 0)
-    result = measure_frame(image, prepare_camera(default_station().cameras["FL"]), MODELS["A"], "FL")
+    result, car = _measured_set_frame(8, "lab", "FL", "A", 0)
     assert result.ok, result.reason
     assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.1
     assert result.quality["lip_contrast"] >= 6.0
@@ -256,16 +260,9 @@ def test_a_black_rim_lost_in_the_tyre_is_named_as_such():
     """A black five-spoke rim under dust at 2800 lux (extreme set, seed 5): rim and tyre are equally
     bright, and only a dark circle inside the rim is seen, whose depth puts the wheel plane 26 mm
     out. The frame is rejected for what it is, not as a car out of place."""
-    image, car = _set_frame(5, "extreme", "RR", "E", 1)
+    result, car = _measured_set_frame(5, "extreme", "RR", "E", 1)
     assert car.rim_finish == "black" and abs(car.hub_y) < 5.0
-    result = measure_frame(image, prepare_camera(default_station().cameras["RR"]), MODELS["E"], "RR")
     assert result.reason == "rim_edge_ambiguous"
-
-
-def _measured_set_frame(seed, scenario, position, code, index):
-    image, car = _set_frame(seed, scenario, position, code, index)
-    result = measure_frame(image, prepare_camera(default_station().cameras[position]), MODELS[code], position)
-    return result, car
 
 
 def test_a_rim_edge_whose_points_scatter_is_rejected_not_measured():

@@ -174,12 +174,15 @@ class HubDetector:
         offsets = session.get_modelmeta().custom_metadata_map.get(BOX_OFFSETS_KEY)
         return cls(session, json.loads(offsets) if offsets else (0.0, 0.0, 0.0, 0.0))
 
-    def detect(self, grey: np.ndarray, min_peak: float = PEAK_SCORE, mirror: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    def detect(self, grey: np.ndarray, min_peak: float = PEAK_SCORE, mirror: bool = True,
+               one_rim: bool = False) -> tuple[np.ndarray, np.ndarray]:
         """Boxes (K, 4) in full-resolution pixels and their scores, best first.
 
         The frame and its mirror image go through the network together; the mirror's maps,
         flipped back onto the frame's grid, are decoded with the frame's as a second view,
         which halves the network's left/right bias for one more pass (mirror=False: the frame alone).
+        one_rim (the frame holds one wheel) changes nothing for one model; a CascadeDetector
+        skips its second model then.
         """
         return self.detect_input(*letterbox(grey), min_peak, mirror)
 
@@ -312,10 +315,7 @@ class DetectorHubLocaliser:
         self.min_score = min_score
 
     def locate(self, grey: np.ndarray, camera: Camera, view: RectifiedView, rim_radius_mm: float) -> HubEstimate:
-        if isinstance(self.detector, CascadeDetector):  # one wheel a frame: the second model only if needed
-            boxes, scores = self.detector.detect(grey, min_peak=self.min_score, one_rim=True)
-        else:
-            boxes, scores = self.detector.detect(grey, min_peak=self.min_score)
+        boxes, scores = self.detector.detect(grey, min_peak=self.min_score, one_rim=True)  # one wheel a frame
         for box, score in zip(boxes, scores):
             circle = plausible_rim(camera, box, rim_radius_mm)
             if circle is not None:

@@ -98,14 +98,14 @@ SATURATION_DN = 250.0  # a sample at or above this may be clipped by the sensor
 JOINT_FIT_PIXELS = 4000  # at most, for a clipped edge's smooth height (see clipped_edge_offsets)
 
 
-def blurred_step(u: np.ndarray, sigma: float) -> tuple[np.ndarray, np.ndarray]:
+def _blurred_step(u: np.ndarray, sigma: float) -> tuple[np.ndarray, np.ndarray]:
     """A unit step blurred by a Gaussian of sigma, at distances u from it: (response, its
     derivative in u)."""
     z = u / sigma
     return ndtr(z), np.exp(-0.5 * z * z) / (np.sqrt(2.0 * np.pi) * sigma)
 
 
-def fit_clipped_step(across: np.ndarray, values: np.ndarray, dark: np.ndarray, sigma: float, polarity: float,
+def _fit_clipped_step(across: np.ndarray, values: np.ndarray, dark: np.ndarray, sigma: float, polarity: float,
                      edge_basis: np.ndarray, amp_basis: np.ndarray, iterations: int = 12
                      ) -> tuple[np.ndarray, np.ndarray]:
     """A blurred step whose bright side clips, fitted on scattered pixels.
@@ -130,7 +130,7 @@ def fit_clipped_step(across: np.ndarray, values: np.ndarray, dark: np.ndarray, s
 
     def model(c_, a_):
         log_A = amp_basis @ a_
-        response, slope = blurred_step(polarity * (across - edge_basis @ c_), sigma)
+        response, slope = _blurred_step(polarity * (across - edge_basis @ c_), sigma)
         return log_A, slope, np.exp(log_A) * response
 
     log_A, slope, step = model(c, a)
@@ -171,7 +171,7 @@ def pixels_near_curve(grey: np.ndarray, curve_u: np.ndarray, curve_v: np.ndarray
     `by_rows`), given as points (curve_u, curve_v) with a parameter curve_t along it: each pixel's
     grey level, its signed distance from the curve (px; positive towards larger v, or larger u
     `by_rows`) and the curve's parameter at its column (row). Pixels, not samples between them:
-    see fit_clipped_step."""
+    see _fit_clipped_step."""
     along, across = (curve_v, curve_u) if by_rows else (curve_u, curve_v)
     order = np.argsort(along)
     along, across, t = along[order], across[order], curve_t[order]
@@ -189,16 +189,16 @@ def pixels_near_curve(grey: np.ndarray, curve_u: np.ndarray, curve_v: np.ndarray
     return values, distance[ok], np.broadcast_to(np.interp(lines, along, t)[:, None], cross.shape)[ok]
 
 
-def clipped_bin_offsets(across: np.ndarray, values: np.ndarray, dark: np.ndarray, log_amp: np.ndarray, sigma: float,
+def _clipped_bin_offsets(across: np.ndarray, values: np.ndarray, dark: np.ndarray, log_amp: np.ndarray, sigma: float,
                         polarity: float, bins: np.ndarray, n_bins: int, iterations: int = 10) -> np.ndarray:
     """Per bin, the place of a clipped step whose height is known (log_amp per pixel): the model of
-    fit_clipped_step with one edge per bin, each its own one-parameter Gauss-Newton. NaN where a
+    _fit_clipped_step with one edge per bin, each its own one-parameter Gauss-Newton. NaN where a
     bin has fewer than two usable pixels."""
     usable = np.isfinite(values) & np.isfinite(dark) & np.isfinite(log_amp) & (values < SATURATION_DN)
     across, values, dark, amp, bins = across[usable], values[usable], dark[usable], np.exp(log_amp[usable]), bins[usable]
     offset = np.zeros(n_bins)
     for _ in range(iterations):
-        response, slope = blurred_step(polarity * (across - offset[bins]), sigma)
+        response, slope = _blurred_step(polarity * (across - offset[bins]), sigma)
         r = values - dark - amp * response
         j = -amp * slope * polarity
         jj = np.bincount(bins, j * j, n_bins)
@@ -218,7 +218,7 @@ def clipped_edge_offsets(across: np.ndarray, values: np.ndarray, dark: np.ndarra
     for polarity +1); bins: the bin along the edge each pixel falls in; dark: the dark side's
     level at each pixel. The step's height is fitted smoothly along the edge (amp_basis, for log
     height) together with a smooth correction to the edge (shape_basis), on all bins' pixels at
-    once; then each bin's edge with that height (see fit_clipped_step). Only the rise's foot is
+    once; then each bin's edge with that height (see _fit_clipped_step). Only the rise's foot is
     used: beyond a bin's first clipped pixel lies whatever the bright side holds (a band's top,
     the flange's inner edge), whose own fall would pass for a lower step. Returns offsets (px)
     from the expected edge, NaN where a bin has too little to go on.
@@ -232,6 +232,6 @@ def clipped_edge_offsets(across: np.ndarray, values: np.ndarray, dark: np.ndarra
     shape_basis, amp_basis = shape_basis[foot], amp_basis[foot]
     # the smooth height needs a few thousand pixels, not every one of a rim's tens of thousands
     joint = slice(None, None, max(1, -(-len(values) // JOINT_FIT_PIXELS)))
-    _, a = fit_clipped_step(across[joint], values[joint], dark[joint], sigma, polarity, shape_basis[joint],
+    _, a = _fit_clipped_step(across[joint], values[joint], dark[joint], sigma, polarity, shape_basis[joint],
                             amp_basis[joint])
-    return clipped_bin_offsets(across, values, dark, amp_basis @ a, sigma, polarity, bins, n_bins)
+    return _clipped_bin_offsets(across, values, dark, amp_basis @ a, sigma, polarity, bins, n_bins)

@@ -167,10 +167,12 @@ def find_lip(
     # a cladding's top, where its lower edge, the arch, is lost in a haze (+35 mm on an SUV). A
     # sharp rise near the nominal, too faint to be chosen, says which it may be: a person should look
     off_nominal = lip.height_mm - nominal_mm
-    near = sharp_rises[(np.abs(sharp_rises - nominal_mm) <= NEAR_NOMINAL_MM) & (np.abs(sharp_rises - lip.height_mm) > 3.0)]
-    if abs(off_nominal) > FAR_FROM_NOMINAL_MM and near.size:
-        raise Rejected("lip_ambiguous", f"lip found {off_nominal:+.0f} mm from the recipe's nominal, with a faint sharp "
-                                        f"step {near[0] - nominal_mm:+.0f} mm from it")
+    if abs(off_nominal) > FAR_FROM_NOMINAL_MM:
+        others = sharp_rises[np.abs(sharp_rises - lip.height_mm) > 3.0]  # not the lip's own rise
+        near = others[np.abs(others - nominal_mm) <= NEAR_NOMINAL_MM]
+        if near.size:
+            raise Rejected("lip_ambiguous", f"lip found {off_nominal:+.0f} mm from the recipe's nominal, with a faint "
+                                            f"sharp step {near[0] - nominal_mm:+.0f} mm from it")
     return lip
 
 
@@ -232,7 +234,8 @@ def _lip_from(grey, camera, x_hub, lip_y, zs, central, z_edge, blur_mm, sigma_mm
     dark = float(np.median(central[below])) if below.any() else float("nan")
     bright = float(np.median(central[above])) if above.any() else float("nan")
     contrast = bright - dark
-    if not np.isfinite(contrast) or not _clear_step(dark, bright, black, sharp_edge=True):  # it was chosen sharp
+    # the edge was chosen clear (a faint step only if sharp): here a faint step's rule is enough
+    if not np.isfinite(contrast) or not _clear_step(dark, bright, black, sharp_edge=True):
         raise Rejected("lip_not_found", f"lip step of {contrast:.1f} grey levels is too faint")
     point = np.array([x_hub, lip_y, height])
     edge_points = np.stack([x_hub + curve_points[:, 0], np.full(len(curve_points), lip_y), curve_points[:, 1]], axis=1)
@@ -423,8 +426,8 @@ def _lip_candidates(
     sharpness = d[candidates] / np.maximum(steepest_possible, 1e-9)
     sharp = sharpness >= FAINT_STEP_SHARPNESS
     clear = _clear_step(dark, bright, black, sharp) & (sharpness >= 0.5)
-    faint = ~clear & (bright - dark >= SHARP_RISE_DN) & (_ratio_above_black(dark, bright, black) >= MIN_STEP_RATIO)
-    sharp_rises = zs[candidates[sharp & faint]]
+    too_faint = ~clear & (bright - dark >= SHARP_RISE_DN) & (_ratio_above_black(dark, bright, black) >= MIN_STEP_RATIO)
+    sharp_rises = zs[candidates[sharp & too_faint]]
     # each at the steepest peak of its rise, not a shoulder at its foot (haze, a clipped top);
     # only within the blur's reach, a separate step further up (a narrow lip band's top) stays
     # apart. A peak, not any sample: the flank of a band's top a few mm up is steeper than a
