@@ -265,6 +265,26 @@ def test_a_black_rim_lost_in_the_tyre_is_named_as_such():
     assert result.reason == "rim_edge_ambiguous"
 
 
+@pytest.mark.parametrize("seed, position, code, index", [(11, "RR", "B", 1), (23, "FL", "D", 1)])
+def test_a_rim_clipped_all_round_has_its_blur_fitted_on_the_feet(seed, position, code, index):
+    """Silver rims at 2550 and 3000 lux (extreme sets): every bin of the level edges clips, so no
+    unclipped step gives the blur the clipped fits need. The mean profile's blur, which clipping
+    narrows, was 0.19-0.23 px short and the heights 0.66-0.79 mm low. Fitted on the rises'
+    feet, each bin with its own height and edge, the blur is within 0.05 px."""
+    image, car = _set_frame(seed, "extreme", position, code, index)
+    camera = default_station().cameras[position]
+    radius = MODELS[code].rim_diameter_mm / 2
+    grey = to_grey(image)
+    rim = fit_rim(grey, camera, ClassicalHubLocaliser().locate(grey, camera, prepare_camera(camera).view, radius),
+                  radius)
+    assert car.lux > 2500
+    assert rim.level_blur_px == pytest.approx(np.hypot(car.blur_sigma_px, np.sqrt(1 / 12)), abs=0.05)
+    assert rim.level_blur_px > rim.edge_width_px + 0.1  # the mean profile's blur, narrowed
+    result = measure_frame(image, prepare_camera(camera), MODELS[code], position)
+    assert result.ok, result.reason
+    assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.25
+
+
 def test_a_rim_edge_whose_points_scatter_is_rejected_not_measured():
     """A black steel wheel with a hubcap under dust at 2500 lux (extreme set, seed 9): the rim is
     barely seen against the tyre (4 grey levels), its edge points scatter by 1.27 mm about the

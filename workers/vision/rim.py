@@ -30,7 +30,10 @@ LEVEL_SECTOR_DEG = 30.0  # the rim's top and bottom, where its edge runs within 
 LEVEL_BIN_DEG = 6.0  # each bin has its own step height, all share the blur
 CLIPPED_RIM_HARMONICS = 8  # of the clipped rim's step height around the circle (the light falls off smoothly)
 LEVEL_BLUR_REACH_BLURS = 2.5  # pixels within this many blurs of the edge (and one more pixel)
-LEVEL_MIN_BINS = 3  # unclipped bins needed to fit the level blur; fewer: the mean profile's blur
+LEVEL_MIN_BINS = 3  # unclipped bins needed to fit the level blur; fewer: fitted on the clipped rises' feet
+LEVEL_FOOT_REACH_BLURS = 4.0  # of the mean profile's blur, which a clipped rise makes look narrower
+LEVEL_FOOT_MIN_RISE = 0.2  # of the way from dark to clipped: below it the blur's tail, which no Gaussian describes
+LEVEL_FOOT_ITERATIONS = 10  # of each bin's edge, for one blur tried (warm-started: 2-4 suffice)
 LEVEL_MIN_DARK_PIXELS = 10  # a bin's dark level is the mean of at least these
 # sectors of the circle (middle angle, half width, crossing image rows once rather than columns),
 # Z up: all round in four quarters, and the level top and bottom
@@ -295,6 +298,16 @@ def level_edge_blur(grey: np.ndarray, camera: Camera, rim: RimCircle) -> float:
                             rim.edge_width_px)
 
 
+def _level_pixels(grey, camera, centre, radius, reach_px):
+    """The pixels near the rim's level top and bottom (see _pixels_about_circle) and the bin of
+    angle each falls in: (across, values, angle, sector, bins, n_bins)."""
+    across, values, angle, sector = _pixels_about_circle(grey, camera, centre, radius, reach_px, LEVEL_SECTORS)
+    middles = np.array([middle for middle, _, _ in LEVEL_SECTORS])
+    from_start = (angle - middles[sector] + np.radians(LEVEL_SECTOR_DEG)) % (2.0 * np.pi)
+    bins = 2 * np.floor(from_start / np.radians(LEVEL_BIN_DEG)).astype(np.intp) + sector
+    return across, values, angle, sector, bins, int(bins.max(initial=-1)) + 1
+
+
 def _level_edge_blur(grey, camera, centre, radius, polarity, blur_px) -> float:
     """Blur (Gaussian sigma, px) across the rim edge where it runs level in the image, at its top
     and bottom: the blur the lip's level edge has too. Motion smears along the level edges, not
@@ -302,21 +315,18 @@ def _level_edge_blur(grey, camera, centre, radius, polarity, blur_px) -> float:
     sampling between pixels nor by a car moving. The step I = dark + A * Phi(+-d / sigma) at
     each pixel's distance d from the imaged circle, with its own height A in each bin of angle
     (in closed form for a given sigma) and one sigma for all. Bins whose bright side clips are
-    left out (a clipped step's foot cannot fix its blur as well as its height); without enough
-    others, the mean profile's blur it is."""
+    left out (a clipped step's foot cannot fix its blur as well as its height); where every bin
+    clips, the blur is fitted on the rises' feet (_clipped_level_blur)."""
     reach_px = LEVEL_BLUR_REACH_BLURS * blur_px + 1.0
-    across, values, angle, sector = _pixels_about_circle(grey, camera, centre, radius, reach_px, LEVEL_SECTORS)
-    middles = np.array([middle for middle, _, _ in LEVEL_SECTORS])
-    from_start = (angle - middles[sector] + np.radians(LEVEL_SECTOR_DEG)) % (2.0 * np.pi)
-    bins = 2 * np.floor(from_start / np.radians(LEVEL_BIN_DEG)).astype(np.intp) + sector
-    n_bins = int(bins.max(initial=-1)) + 1
+    across, values, _, _, bins, n_bins = _level_pixels(grey, camera, centre, radius, reach_px)
     clipped_bins = np.bincount(bins[values >= SATURATION_DN], minlength=n_bins) > 0
     dark_side = polarity * across < -LEVEL_BLUR_REACH_BLURS * blur_px  # polarity -1: the tyre, outside
     counts = np.bincount(bins[dark_side], minlength=n_bins)
     dark = np.bincount(bins[dark_side], values[dark_side], n_bins) / np.maximum(counts, 1)
     good_bins = (counts >= LEVEL_MIN_DARK_PIXELS) & ~clipped_bins
     if good_bins.sum() < LEVEL_MIN_BINS:
-        return blur_px
+        # the mean profile's blur, which a clipped edge narrows, only bounds the search
+        return _clipped_level_blur(grey, camera, centre, radius, polarity, blur_px)
     good = good_bins[bins]
     toward_bright, rise, bins = polarity * across[good], values[good] - dark[bins[good]], bins[good]
 
@@ -329,6 +339,66 @@ def _level_edge_blur(grey, camera, centre, radius, polarity, blur_px) -> float:
     bounds = (np.log(0.4 * blur_px), np.log(1.25 * blur_px))
     best = minimize_scalar(cost, bounds=bounds, method="bounded", options={"xatol": 4e-3})
     return float(np.exp(best.x))
+
+
+def _clipped_level_blur(grey, camera, centre, radius, polarity, blur_px) -> float:
+    """The level blur where every bin clips, fitted on each line's rise up to its first clipped
+    pixel, with each bin's own height and its own edge.
+    - Its own edge: the circle was placed by derivative peaks, which a clipped step pulls towards
+      its dark side; a foot fitted at the wrong place wants a narrower blur (0.2 px too narrow
+      on a silver rim at 2550 lux).
+    - From a fifth of the way up: below lies the blur's tail, heavier than a Gaussian's (the
+      twin's sampled kernel; a lens's flare and the glow about a clipped panel alike). With it,
+      sharp edges' feet of one or two pixels read up to 0.1 px wide.
+    - Where the bright side stops clipping just past the rise, the foot is the whole rise and
+      fixes the blur; where it clips early, a bin's height trades against the blur and the bin
+      says little either way.
+    Never less than the mean profile's blur, which clipping can only narrow."""
+    reach_px = LEVEL_FOOT_REACH_BLURS * blur_px + 1.0
+    across, values, angle, sector, bins, n_bins = _level_pixels(grey, camera, centre, radius, reach_px)
+    toward_bright = polarity * across
+    dark_side = toward_bright < -0.8 * reach_px
+    counts = np.bincount(bins[dark_side], minlength=n_bins)
+    dark = np.bincount(bins[dark_side], values[dark_side], n_bins) / np.maximum(counts, 1)
+    # the pixels of one line (image column) share its angle exactly
+    _, line = np.unique(np.stack([sector, angle]), axis=1, return_inverse=True)
+    line = line.ravel()
+    clipped = values >= SATURATION_DN
+    first_clipped = np.full(int(line.max(initial=-1)) + 1, np.inf)
+    np.minimum.at(first_clipped, line[clipped], toward_bright[clipped])
+    foot = (toward_bright < first_clipped[line]) & (counts[bins] >= LEVEL_MIN_DARK_PIXELS)
+    foot &= values - dark[bins] >= LEVEL_FOOT_MIN_RISE * (SATURATION_DN - dark[bins])
+    if not foot.any():
+        return blur_px
+    toward_bright, rise, bins = toward_bright[foot], values[foot] - dark[bins[foot]], bins[foot]
+
+    edge = np.zeros(n_bins)  # warm-started from the previous blur tried
+
+    def cost(log_sigma):
+        sigma = np.exp(log_sigma)
+        z = (toward_bright - edge[bins]) / sigma
+        step = ndtr(z)
+        height = np.bincount(bins, step * rise, n_bins) / np.maximum(np.bincount(bins, step * step, n_bins), 1e-12)
+        for _ in range(LEVEL_FOOT_ITERATIONS):
+            # Gauss-Newton on each bin's height and edge together: a 2 x 2 system per bin
+            residual = rise - height[bins] * step
+            d_edge = -height[bins] * np.exp(-0.5 * z * z) / (np.sqrt(2.0 * np.pi) * sigma)
+            hh, he, ee = (np.bincount(bins, w, n_bins) for w in (step * step, step * d_edge, d_edge * d_edge))
+            gh, ge = np.bincount(bins, step * residual, n_bins), np.bincount(bins, d_edge * residual, n_bins)
+            det = hh * ee - he * he
+            ok = det > 1e-9 * np.maximum(hh * ee, 1e-30)
+            shift = np.where(ok, (hh * ge - he * gh) / np.where(ok, det, 1.0), 0.0)
+            edge[:] += np.clip(shift, -0.5 * sigma, 0.5 * sigma)
+            z = (toward_bright - edge[bins]) / sigma
+            step = ndtr(z)
+            height = np.bincount(bins, step * rise, n_bins) / np.maximum(np.bincount(bins, step * step, n_bins), 1e-12)
+            if np.max(np.abs(shift), initial=0.0) < 1e-3:
+                break
+        return float(np.sum((rise - height[bins] * step) ** 2))
+
+    bounds = (np.log(0.5 * blur_px), np.log(2.0 * blur_px))
+    best = minimize_scalar(cost, bounds=bounds, method="bounded", options={"xatol": 4e-3})
+    return max(float(np.exp(best.x)), blur_px)
 
 
 def _refit_clipped_rim(grey, camera, centre, radius, polarity, blur_px, mm_per_px):
