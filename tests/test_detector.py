@@ -14,6 +14,7 @@ from detector.calibrate import fit_box_offsets, write_box_offsets
 from detector.data import PHOTO_AUGMENTATION, Augmentation, DataError, augment, load_source, parse_yolo_label
 from detector.metrics import average_precision, detection_report
 from sim.catalog import MODELS, default_station
+from tests.conftest import SHARED
 from wheelarch.cli import app
 from wheelarch.files import load_station, read_image
 from workers.localisers import DEFAULT_DETECTOR_MODEL, load_hub_detector, make_localiser
@@ -292,16 +293,28 @@ def test_a_plausible_confident_box_answers_as_the_detector(twin_frame):
     assert np.linalg.norm(camera.project(np.array([est.centre_x_mm, 0, est.centre_z_mm])) - line["hub_center_px"]) < 3
 
 
-def test_the_localiser_with_the_photo_second_stage_answers_as_the_shipped_model_on_a_twin_frame(twin_frame):
-    from workers.localisers import PHOTO_SECOND_STAGE_MODEL
-
+def test_the_default_localiser_with_its_photo_second_stage_answers_as_the_shipped_model_on_a_twin_frame(twin_frame):
     grey, camera, line = twin_frame
     _, rim = _true_box(line, camera)
     view = prepare_camera(camera).view
-    alone = make_localiser("detector").locate(grey, camera, view, rim)
-    cascade = make_localiser("detector", second_stage=PHOTO_SECOND_STAGE_MODEL).locate(grey, camera, view, rim)
-    assert cascade.localiser == alone.localiser == "detector"
-    assert (cascade.centre_x_mm, cascade.centre_z_mm, cascade.score) == (alone.centre_x_mm, alone.centre_z_mm, alone.score)
+    alone = make_localiser("detector", second_stage=None).locate(grey, camera, view, rim)
+    default = make_localiser("detector").locate(grey, camera, view, rim)
+    assert default.localiser == alone.localiser == "detector"
+    assert (default.centre_x_mm, default.centre_z_mm, default.score) == (alone.centre_x_mm, alone.centre_z_mm, alone.score)
+
+
+def test_the_default_localiser_finds_a_real_wheel_the_shipped_model_is_not_sure_of():
+    """A van's steel wheel with a hubcap, photographed (1_004, never trained on): the shipped
+    model scores its rim 0.2, below the 0.5 it must reach; its photographs' second stage finds it."""
+    grey = cv2.imread(str(SHARED / "data" / "wheels" / "1_004.jpg"), cv2.IMREAD_GRAYSCALE)
+    label = (SHARED / "data" / "wheels" / "1_004.txt").read_text()
+    truth = parse_yolo_label(label, grey.shape[1], grey.shape[0], "1_004.txt")
+    alone = make_localiser("detector", second_stage=None).detector.detect(grey, min_peak=0.5, one_rim=True)
+    default = make_localiser("detector").detector.detect(grey, min_peak=0.5, one_rim=True)
+    assert not len(alone[1]) or box_iou(alone[0], truth).max() < 0.5
+    assert default[1][0] >= 0.5 and box_iou(default[0][:1], truth).max() >= 0.5
+    # a model of the plant's own runs alone unless a second stage is named
+    assert isinstance(make_localiser("detector", DEFAULT_DETECTOR_MODEL).detector, HubDetector)
 
 
 @pytest.mark.parametrize("case", ["low_score", "wrong_size", "out_of_range", "nothing"])

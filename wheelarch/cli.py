@@ -32,8 +32,9 @@ def measure(
     method: Annotated[Method, typer.Option("--method", help="default, or the paper's pipeline")] = Method.default,
     localiser: Annotated[Localiser, typer.Option("--localiser", help="hub localiser: detector (learned, classical "
                                                                      "fallback) or classical")] = Localiser.detector,
-    detector_model: Annotated[Path | None, typer.Option("--detector-model", help="ONNX hub detector "
-                                                                                 "(default: the shipped one)")] = None,
+    detector_model: Annotated[Path | None, typer.Option(
+        "--detector-model",
+        help="ONNX hub detector, run alone (default: the shipped one with its photographs' second stage)")] = None,
 ) -> None:
     """Measure the arch height in each image (exit 0: all measured, 1: any rejected, 2: bad input)."""
     from wheelarch.files import InputFileError, load_station, load_vehicle_models, pick_vehicle_model, read_image

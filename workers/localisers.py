@@ -1,6 +1,6 @@
 """The hub localisers a worker, the CLI or a benchmark can measure with, built from their files.
 
-The learned detector (the default) reads its ONNX model here, once per process, and falls back
+The learned detector (the default) reads its ONNX models here, once per process, and falls back
 to the classical Hough localiser when unsure; the vision code gets the built object.
 """
 
@@ -13,21 +13,25 @@ from workers.vision.hub import ClassicalHubLocaliser, HubLocaliser
 
 LOCALISERS = ("detector", "classical")
 DEFAULT_DETECTOR_MODEL = Path(__file__).resolve().parent / "vision" / "models" / "hub_detector.onnx"
-# a second stage for the shipped detector: a model tuned on real photographs, run beside it
-# (workers/vision/detector.py CascadeDetector); opt-in, the pipeline runs the first model alone
+# the shipped detector's second stage: a model tuned on real photographs, asked only where the
+# shipped one is not sure of a rim (workers/vision/detector.py CascadeDetector)
 PHOTO_SECOND_STAGE_MODEL = DEFAULT_DETECTOR_MODEL.with_name("hub_detector_photos.onnx")
+SHIPPED = "shipped"  # make_localiser's second_stage: the photographs' model with the shipped model only
 
 
 def make_localiser(name: str = "detector", model_path: str | Path | None = None,
-                   second_stage: str | Path | None = None) -> HubLocaliser:
-    """'detector' (the shipped or given ONNX model, with second_stage: a CascadeDetector; classical
-    fallback) or 'classical'."""
+                   second_stage: str | Path | None = SHIPPED) -> HubLocaliser:
+    """'detector' (ONNX models; classical fallback) or 'classical'. The shipped model comes with
+    its second stage; a model of the plant's own (model_path) runs alone unless second_stage
+    names one; second_stage None: the first model alone."""
     if name == "classical":
         return ClassicalHubLocaliser()
     if name != "detector":
         raise ValueError(f"unknown localiser '{name}' (expected one of {', '.join(LOCALISERS)})")
     from workers.vision.detector import DetectorHubLocaliser
 
+    if second_stage == SHIPPED:
+        second_stage = PHOTO_SECOND_STAGE_MODEL if model_path is None else None
     return DetectorHubLocaliser(load_hub_detector(model_path or DEFAULT_DETECTOR_MODEL, second_stage),
                                 ClassicalHubLocaliser())
 
