@@ -98,7 +98,7 @@ SATURATION_DN = 250.0  # a sample at or above this may be clipped by the sensor
 JOINT_FIT_PIXELS = 4000  # at most, for a clipped edge's smooth height (see clipped_edge_offsets)
 
 
-def _blurred_step(u: np.ndarray, sigma: float) -> tuple[np.ndarray, np.ndarray]:
+def blurred_step(u: np.ndarray, sigma: float) -> tuple[np.ndarray, np.ndarray]:
     """A unit step blurred by a Gaussian of sigma, at distances u from it: (response, its
     derivative in u)."""
     z = u / sigma
@@ -130,7 +130,7 @@ def _fit_clipped_step(across: np.ndarray, values: np.ndarray, dark: np.ndarray, 
 
     def model(c_, a_):
         log_A = amp_basis @ a_
-        response, slope = _blurred_step(polarity * (across - edge_basis @ c_), sigma)
+        response, slope = blurred_step(polarity * (across - edge_basis @ c_), sigma)
         return log_A, slope, np.exp(log_A) * response
 
     log_A, slope, step = model(c, a)
@@ -198,7 +198,7 @@ def _clipped_bin_offsets(across: np.ndarray, values: np.ndarray, dark: np.ndarra
     across, values, dark, amp, bins = across[usable], values[usable], dark[usable], np.exp(log_amp[usable]), bins[usable]
     offset = np.zeros(n_bins)
     for _ in range(iterations):
-        response, slope = _blurred_step(polarity * (across - offset[bins]), sigma)
+        response, slope = blurred_step(polarity * (across - offset[bins]), sigma)
         r = values - dark - amp * response
         j = -amp * slope * polarity
         jj = np.bincount(bins, j * j, n_bins)

@@ -14,8 +14,8 @@ from scipy.optimize import minimize_scalar
 from scipy.special import ndtr
 
 from workers.vision.edges import (
-    SATURATION_DN, clipped_edge_offsets, derivative, pixels_near_curve, sample_bilinear, sample_coarse,
-    strongest_edges,
+    SATURATION_DN, blurred_step, clipped_edge_offsets, derivative, pixels_near_curve, sample_bilinear,
+    sample_coarse, strongest_edges,
 )
 from workers.vision.geometry import Camera
 from workers.vision.hub import HubEstimate, plane_radius_range_mm
@@ -332,8 +332,7 @@ def _level_edge_blur(grey, camera, centre, radius, polarity, blur_px) -> float:
 
     def cost(log_sigma):
         step = ndtr(toward_bright / np.exp(log_sigma))
-        height = np.bincount(bins, step * rise, n_bins) / np.maximum(np.bincount(bins, step * step, n_bins), 1e-12)
-        return float(np.sum((rise - height[bins] * step) ** 2))
+        return float(np.sum((rise - _bin_heights(step, rise, bins, n_bins)[bins] * step) ** 2))
 
     # between the mean profile's blur (widened by sampling and any motion) and well below it
     bounds = (np.log(0.4 * blur_px), np.log(1.25 * blur_px))
@@ -376,29 +375,31 @@ def _clipped_level_blur(grey, camera, centre, radius, polarity, blur_px) -> floa
 
     def cost(log_sigma):
         sigma = np.exp(log_sigma)
-        z = (toward_bright - edge[bins]) / sigma
-        step = ndtr(z)
-        height = np.bincount(bins, step * rise, n_bins) / np.maximum(np.bincount(bins, step * step, n_bins), 1e-12)
         for _ in range(LEVEL_FOOT_ITERATIONS):
             # Gauss-Newton on each bin's height and edge together: a 2 x 2 system per bin
+            step, slope = blurred_step(toward_bright - edge[bins], sigma)
+            height = _bin_heights(step, rise, bins, n_bins)
             residual = rise - height[bins] * step
-            d_edge = -height[bins] * np.exp(-0.5 * z * z) / (np.sqrt(2.0 * np.pi) * sigma)
+            d_edge = -height[bins] * slope
             hh, he, ee = (np.bincount(bins, w, n_bins) for w in (step * step, step * d_edge, d_edge * d_edge))
             gh, ge = np.bincount(bins, step * residual, n_bins), np.bincount(bins, d_edge * residual, n_bins)
             det = hh * ee - he * he
             ok = det > 1e-9 * np.maximum(hh * ee, 1e-30)
             shift = np.where(ok, (hh * ge - he * gh) / np.where(ok, det, 1.0), 0.0)
             edge[:] += np.clip(shift, -0.5 * sigma, 0.5 * sigma)
-            z = (toward_bright - edge[bins]) / sigma
-            step = ndtr(z)
-            height = np.bincount(bins, step * rise, n_bins) / np.maximum(np.bincount(bins, step * step, n_bins), 1e-12)
             if np.max(np.abs(shift), initial=0.0) < 1e-3:
                 break
-        return float(np.sum((rise - height[bins] * step) ** 2))
+        step, _ = blurred_step(toward_bright - edge[bins], sigma)
+        return float(np.sum((rise - _bin_heights(step, rise, bins, n_bins)[bins] * step) ** 2))
 
     bounds = (np.log(0.5 * blur_px), np.log(2.0 * blur_px))
     best = minimize_scalar(cost, bounds=bounds, method="bounded", options={"xatol": 4e-3})
     return max(float(np.exp(best.x)), blur_px)
+
+
+def _bin_heights(step: np.ndarray, rise: np.ndarray, bins: np.ndarray, n_bins: int) -> np.ndarray:
+    """Each bin's step height: the least-squares A of rise = A * step over the bin's pixels."""
+    return np.bincount(bins, step * rise, n_bins) / np.maximum(np.bincount(bins, step * step, n_bins), 1e-12)
 
 
 def _refit_clipped_rim(grey, camera, centre, radius, polarity, blur_px, mm_per_px):
