@@ -45,12 +45,12 @@ def _seed(seed: int) -> None:
 
 
 def _batch(inputs: list[tuple], index: np.ndarray, rng: np.random.Generator | None):
-    """inputs: (image, boxes) or (image, boxes, Augmentation); rng None: no augmentation."""
+    """inputs: (image, boxes), training's with the Augmentation they take third; rng None: none."""
     images, boxes = [], []
     for i in index:
         image, b = inputs[i][:2]
         if rng is not None:
-            image, b = augment(image, b, rng, *inputs[i][2:])
+            image, b = augment(image, b, rng, inputs[i][2])
         images.append(image)
         boxes.append(torch.as_tensor(b, dtype=torch.float32))
     x = torch.from_numpy(np.stack(images)[:, None].astype(np.float32) / 255.0)

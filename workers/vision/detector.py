@@ -217,14 +217,6 @@ class CascadeDetector:
                  second_mirror: bool = False) -> None:
         self.first, self.second, self.switch, self.second_mirror = first, second, switch, second_mirror
 
-    @property
-    def session(self):  # the first model's, for what reads one model (its box calibration)
-        return self.first.session
-
-    @property
-    def box_offsets(self) -> np.ndarray:
-        return self.first.box_offsets
-
     def detect(self, grey: np.ndarray, min_peak: float = PEAK_SCORE,
                one_rim: bool = False) -> tuple[np.ndarray, np.ndarray]:
         """Boxes (K, 4) in full-resolution pixels and their scores: the first model's sure boxes

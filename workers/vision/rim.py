@@ -321,8 +321,7 @@ def _level_edge_blur(grey, camera, centre, radius, polarity, blur_px) -> float:
     across, values, _, _, bins, n_bins = _level_pixels(grey, camera, centre, radius, reach_px)
     clipped_bins = np.bincount(bins[values >= SATURATION_DN], minlength=n_bins) > 0
     dark_side = polarity * across < -LEVEL_BLUR_REACH_BLURS * blur_px  # polarity -1: the tyre, outside
-    counts = np.bincount(bins[dark_side], minlength=n_bins)
-    dark = np.bincount(bins[dark_side], values[dark_side], n_bins) / np.maximum(counts, 1)
+    counts, dark = _bin_means(values, bins, dark_side, n_bins)
     good_bins = (counts >= LEVEL_MIN_DARK_PIXELS) & ~clipped_bins
     if good_bins.sum() < LEVEL_MIN_BINS:
         # the mean profile's blur, which a clipped edge narrows, only bounds the search
@@ -344,8 +343,8 @@ def _clipped_level_blur(grey, camera, centre, radius, polarity, blur_px) -> floa
     """The level blur where every bin clips, fitted on each line's rise up to its first clipped
     pixel, with each bin's own height and its own edge.
     - Its own edge: the circle was placed by derivative peaks, which a clipped step pulls towards
-      its dark side; a foot fitted at the wrong place wants a narrower blur (0.2 px too narrow
-      on a silver rim at 2550 lux).
+      its dark side; a foot fitted at the wrong place wants a narrower blur (1.06 px where
+      1.21 is right, on a silver rim at 2550 lux).
     - From a fifth of the way up: below lies the blur's tail, heavier than a Gaussian's (the
       twin's sampled kernel; a lens's flare and the glow about a clipped panel alike). With it,
       sharp edges' feet of one or two pixels read up to 0.1 px wide.
@@ -356,9 +355,7 @@ def _clipped_level_blur(grey, camera, centre, radius, polarity, blur_px) -> floa
     reach_px = LEVEL_FOOT_REACH_BLURS * blur_px + 1.0
     across, values, angle, sector, bins, n_bins = _level_pixels(grey, camera, centre, radius, reach_px)
     toward_bright = polarity * across
-    dark_side = toward_bright < -0.8 * reach_px
-    counts = np.bincount(bins[dark_side], minlength=n_bins)
-    dark = np.bincount(bins[dark_side], values[dark_side], n_bins) / np.maximum(counts, 1)
+    counts, dark = _bin_means(values, bins, toward_bright < -0.8 * reach_px, n_bins)
     # the pixels of one line (image column) share its angle exactly
     _, line = np.unique(np.stack([sector, angle]), axis=1, return_inverse=True)
     line = line.ravel()
@@ -395,6 +392,13 @@ def _clipped_level_blur(grey, camera, centre, radius, polarity, blur_px) -> floa
     bounds = (np.log(0.5 * blur_px), np.log(2.0 * blur_px))
     best = minimize_scalar(cost, bounds=bounds, method="bounded", options={"xatol": 4e-3})
     return max(float(np.exp(best.x)), blur_px)
+
+
+def _bin_means(values: np.ndarray, bins: np.ndarray, where: np.ndarray,
+               n_bins: int) -> tuple[np.ndarray, np.ndarray]:
+    """Per bin, how many pixels `where` holds and their mean value (0 where none)."""
+    counts = np.bincount(bins[where], minlength=n_bins)
+    return counts, np.bincount(bins[where], values[where], n_bins) / np.maximum(counts, 1)
 
 
 def _bin_heights(step: np.ndarray, rise: np.ndarray, bins: np.ndarray, n_bins: int) -> np.ndarray:
