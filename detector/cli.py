@@ -73,6 +73,9 @@ def train(
                                                              "instead of from scratch")] = None,
     freeze_bn: Annotated[bool, typer.Option("--freeze-bn/--train-bn", help="keep --init's batch-norm "
                                                                            "statistics")] = False,
+    keep: Annotated[str, typer.Option("--keep", help="best: the epoch of the lowest validation loss (early "
+                                                     "stopping after --patience); last: every epoch runs, the "
+                                                     "last is kept")] = "best",
 ) -> None:
     """Train on CPU with the paper's augmentations (+ blur, noise, dust); export to ONNX."""
     import numpy as np
@@ -82,6 +85,8 @@ def train(
     from detector.train import ONNX_FILE, TrainConfig
     from detector.train import train as run_train
 
+    if keep not in ("best", "last"):
+        fail(f"--keep: expected best or last, got '{keep}'")
     if init is not None and not init.is_file():
         fail(f"--init {init}: no such file")
     items = _load(data, "train")
@@ -105,13 +110,13 @@ def train(
                          threads=threads, steps_per_epoch=steps, progress=progress, photo_repeat=photo_repeat,
                          twin_aug=Augmentation(strong_squeeze_p=strong_squeeze,
                                                strong_squeeze_range=(strong_squeeze_min, 0.6)),
-                         init=init, freeze_bn=freeze_bn)
+                         init=init, freeze_bn=freeze_bn, keep=keep)
     try:
         result = run_train(items, val_items, out, config, echo=typer.echo, photo_items=photo_items)
     except ValueError as exc:
         fail(str(exc))
-    typer.echo(f"best epoch {result['best_epoch']} (validation loss {result['best_val_loss']:.4f}); "
-               f"wrote {out / ONNX_FILE}")
+    typer.echo(f"kept epoch {result['kept_epoch']} (validation loss {result['kept_val_loss']:.4f}; the best "
+               f"was epoch {result['best_epoch']}, {result['best_val_loss']:.4f}); wrote {out / ONNX_FILE}")
 
 
 @app.command()

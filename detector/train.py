@@ -38,6 +38,10 @@ class TrainConfig:
     photo_repeat: int = 1  # each --photos frame this many times per pass
     init: Path | None = None  # start from this model (model.pt or an exported ONNX file), not from scratch
     freeze_bn: bool = False  # keep the batch-norm statistics of `init` (fine-tuning)
+    # "best": the epoch of the lowest validation loss, with early stopping; "last": every epoch runs
+    # and the last is kept (the schedule's annealed end), for a model whose aim is not the validation
+    # frames' loss, such as a second stage for real photographs fine-tuned away from the twin
+    keep: str = "best"
 
 
 def _seed(seed: int) -> None:
@@ -150,12 +154,15 @@ def _train_mode(net: HubNet, freeze_bn: bool) -> None:
 
 def train(train_items: list[LabelledImage], val_items: list[LabelledImage], out: Path, config: TrainConfig,
           echo=print, photo_items: list[LabelledImage] = ()) -> dict:
-    """Train, keep the checkpoint of the best validation loss, export it to ONNX; the history.
+    """Train, keep the checkpoint config.keep names (the best validation loss, or the last epoch),
+    export it to ONNX; the history.
 
     `train_items` take config.twin_aug; `photo_items` (real photographs), each config.photo_repeat
     times per pass, take config.photo_aug."""
     from tqdm import tqdm
 
+    if config.keep not in ("best", "last"):
+        raise ValueError(f"keep: expected 'best' or 'last', got '{config.keep}'")
     torch.set_num_threads(config.threads)
     _seed(config.seed)
     rng = np.random.default_rng(config.seed)
@@ -173,7 +180,7 @@ def train(train_items: list[LabelledImage], val_items: list[LabelledImage], out:
     steps = config.steps_per_epoch or math.ceil(len(train_inputs) / config.batch)
     optimiser = torch.optim.AdamW(net.parameters(), lr=config.lr, weight_decay=config.weight_decay)
     schedule = torch.optim.lr_scheduler.OneCycleLR(optimiser, config.lr, total_steps=config.epochs * steps, pct_start=0.1)
-    best, best_epoch, history = math.inf, -1, []
+    best, best_epoch, kept, history = math.inf, -1, -1, []
     (out / HISTORY).write_text("")
     for epoch in range(1, config.epochs + 1):
         t0 = time.perf_counter()
@@ -201,14 +208,18 @@ def train(train_items: list[LabelledImage], val_items: list[LabelledImage], out:
         echo(f"epoch {epoch:3d}  loss {row['train_loss']:.4f}  val loss {val['loss']:.4f}  mAP50 {val['map50']:.4f}  "
              f"mAP50-95 {val['map50_95']:.4f}  recall {val['recall']:.4f}  centre {val['center_error_px']:.2f} px  "
              f"{row['seconds']:.0f} s")
-        if val["loss"] < best:
+        improved = val["loss"] < best
+        if improved:
             best, best_epoch = val["loss"], epoch
+        if improved or config.keep == "last":
+            kept = epoch
             torch.save({"state_dict": net.state_dict(), "width": config.width, "epoch": epoch, "val": val}, out / CHECKPOINT)
         elif epoch - best_epoch >= config.patience:
             echo(f"early stop: no better validation loss since epoch {best_epoch}")
             break
     export(out / CHECKPOINT, out / ONNX_FILE)
-    return {"best_epoch": best_epoch, "best_val_loss": best, "history": history}
+    return {"best_epoch": best_epoch, "best_val_loss": best, "kept_epoch": kept,
+            "kept_val_loss": history[kept - 1]["val_loss"], "history": history}
 
 
 def load_checkpoint(path: Path) -> HubNet:

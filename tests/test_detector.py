@@ -464,6 +464,33 @@ def test_a_few_training_steps_lower_the_loss_and_export_runs(field_set, tmp_path
     assert boxes.shape[1] == 4 and len(boxes) == len(scores)
 
 
+def test_keep_last_runs_every_epoch_and_keeps_the_last_where_best_keeps_the_lowest_validation_loss(field_set,
+                                                                                                    tmp_path):
+    import torch
+
+    from detector.train import CHECKPOINT, TrainConfig, train
+
+    truth, _ = field_set
+    items = load_source(truth.parent)
+    kept = {}
+    for keep in ("best", "last"):
+        # fine-tuned off the shipped model at a high rate, the validation loss wanders: patience 1 may stop "best"
+        config = TrainConfig(epochs=4, batch=2, steps_per_epoch=1, lr=3e-2, patience=1, progress=False,
+                             init=DEFAULT_DETECTOR_MODEL, freeze_bn=True, keep=keep)
+        result = train(items[:4], items[4:6], tmp_path / keep, config, echo=lambda *_: None)
+        checkpoint = torch.load(tmp_path / keep / CHECKPOINT, map_location="cpu", weights_only=True)
+        kept[keep] = (result, checkpoint["epoch"])
+    best, best_epoch = kept["best"]
+    val_losses = [row["val_loss"] for row in best["history"]]
+    assert best_epoch == best["kept_epoch"] == 1 + int(np.argmin(val_losses))
+    last, last_epoch = kept["last"]
+    assert len(last["history"]) == 4 and last_epoch == last["kept_epoch"] == 4
+    assert last["kept_val_loss"] == last["history"][-1]["val_loss"]
+    assert last["best_epoch"] == 1 + int(np.argmin([row["val_loss"] for row in last["history"]]))
+    with pytest.raises(ValueError, match="keep"):
+        train(items[:4], items[4:6], tmp_path / "bad", TrainConfig(epochs=1, progress=False, keep="first"))
+
+
 def test_detector_eval_cli_writes_the_metrics(field_set, tmp_path):
     truth, _ = field_set
     out = tmp_path / "eval.json"
