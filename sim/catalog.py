@@ -90,6 +90,35 @@ def default_station() -> Station:
     return Station(station_id="TWIN-1", cameras={pos: station_camera(pos) for pos in POSITIONS})
 
 
+def oblique_station(view_deg: float, distance_mm: float, height_mm: float = 450.0, aim_dx_mm: float = 0.0,
+                    aim_z_mm: float = 340.0) -> Station:
+    """Cameras that see each wheel `view_deg` off its axle from `distance_mm` away: the front wheels
+    from ahead, the rear ones from behind, as a roadside camera or a photographer sees a car (a
+    three-quarter view). Not a measuring station: the detector trains on such frames so that it
+    knows the twin's wheels small and seen at a slant, as real photographs show them.
+
+    Each camera (the FL mount's focal length and radial distortion, no decentring) is at
+    `height_mm` and aims at a point `aim_dx_mm` along the car from the nominal hub (towards the
+    camera's end of the car for positive values) and `aim_z_mm` above the floor.
+    """
+    if not 0.0 <= view_deg < 90.0:
+        raise ValueError(f"view angle {view_deg} deg: expected 0 to below 90 (0 = along the axle)")
+    if distance_mm <= 0.0:
+        raise ValueError(f"distance {distance_mm} mm: expected a positive distance")
+    _, _, _, _, _, _, fx, cx, cy, (k1, k2, _, _, k3) = _CAMERA_MOUNTS["FL"]
+    K = np.array([[fx, 0.0, cx], [0.0, fx, cy], [0.0, 0.0, 1.0]])
+    dist = np.array([k1, k2, 0.0, 0.0, k3])
+    angle = np.deg2rad(view_deg)
+    cameras = {}
+    for pos in POSITIONS:
+        side = 1.0 if pos in ("FL", "RL") else -1.0  # left wheels: camera on +Y
+        ahead = 1.0 if pos in ("FL", "FR") else -1.0  # front wheels seen from ahead (+X), rear from behind
+        centre = np.array([ahead * distance_mm * np.sin(angle), side * distance_mm * np.cos(angle), height_mm])
+        R = look_at_rotation(centre, np.array([ahead * aim_dx_mm, 0.0, aim_z_mm]))
+        cameras[pos] = Camera(image_size=(2048, 1536), K=K, dist=dist, R=R, t=-R @ centre)
+    return Station(station_id=f"OBLIQUE-{view_deg:g}-{distance_mm:g}", cameras=cameras)
+
+
 def design_for(model: VehicleModel) -> WheelDesign:
     """The built-in design of a model, or one derived from the recipe for models the twin does not know.
 

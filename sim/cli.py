@@ -67,10 +67,27 @@ def render(
 
 
 @app.command("export-station")
-def export_station(out: Path = typer.Option(..., "--out", help="station.json to write")) -> None:
-    """Write the built-in station (interfaces.md station.json)."""
+def export_station(
+    out: Path = typer.Option(..., "--out", help="station.json to write"),
+    view_angle: Optional[float] = typer.Option(None, "--view-angle", help="degrees off the axle: an oblique "
+                                                                         "station (sim.catalog.oblique_station) "
+                                                                         "instead of the built-in one"),
+    distance_mm: float = typer.Option(1800.0, "--distance-mm", help="oblique: camera to nominal hub, along the floor"),
+    height_mm: float = typer.Option(450.0, "--height-mm", help="oblique: camera height"),
+    aim_dx_mm: float = typer.Option(0.0, "--aim-dx-mm", help="oblique: aim this far from the hub towards the camera's end of the car"),
+    aim_z_mm: float = typer.Option(340.0, "--aim-z-mm", help="oblique: height aimed at"),
+) -> None:
+    """Write the built-in station (interfaces.md station.json), or with --view-angle an oblique one
+    (three-quarter views of each wheel: training frames for the detector, not a measuring station)."""
+    from sim.catalog import oblique_station
+
+    try:
+        station = default_station() if view_angle is None else \
+            oblique_station(view_angle, distance_mm, height_mm, aim_dx_mm, aim_z_mm)
+    except ValueError as exc:
+        fail(f"--view-angle/--distance-mm: {exc}")
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(default_station().to_dict(), indent=2) + "\n")
+    out.write_text(json.dumps(station.to_dict(), indent=2) + "\n")
     typer.echo(f"wrote {out}")
 
 

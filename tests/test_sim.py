@@ -370,6 +370,33 @@ def test_output_formats_mono_colour_png_jpeg(tmp_path):
 
 # ---------------------------------------------------------------------------------------------
 # CLI
+@pytest.mark.parametrize("view_deg", [55.0, 78.0])
+def test_an_oblique_station_sees_each_wheel_from_its_end_of_the_car_narrowed_by_the_view(view_deg, tmp_path):
+    from wheelarch.files import load_station
+    from workers.vision.detector import circle_box
+
+    out = tmp_path / "oblique.json"
+    result = CliRunner().invoke(app, ["export-station", "--view-angle", str(view_deg), "--distance-mm", "2400",
+                                      "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    station = load_station(out)
+    assert set(station.cameras) == {"FL", "FR", "RL", "RR"}
+    for position, camera in station.cameras.items():
+        centre = -camera.R.T @ camera.t
+        assert np.sign(centre[0]) == (1.0 if position[0] == "F" else -1.0)  # front wheels seen from ahead
+        assert camera.outboard_sign == (1.0 if position[1] == "L" else -1.0)
+        box = circle_box(camera, 0.0, 330.0, MODELS["A"].rim_diameter_mm / 2)
+        assert 0 < box[0] < box[2] < 2048 and 0 < box[1] < box[3] < 1536
+        # a disc seen off its axle: its width is its height times the cosine, to a per cent
+        assert (box[2] - box[0]) / (box[3] - box[1]) == pytest.approx(math.cos(math.radians(view_deg)), rel=0.02)
+
+
+def test_an_oblique_station_at_or_past_the_side_view_is_refused(tmp_path):
+    result = CliRunner().invoke(app, ["export-station", "--view-angle", "90", "--out", str(tmp_path / "s.json")])
+    assert result.exit_code != 0 and "view angle 90" in result.output
+    assert not (tmp_path / "s.json").exists()
+
+
 def test_cli_exports_and_renders(tmp_path):
     runner = CliRunner()
     result = runner.invoke(app, ["export-station", "--out", str(tmp_path / "station.json")])
