@@ -82,11 +82,11 @@ def train(
 
     _need_torch()
     from detector.data import Augmentation
-    from detector.train import ONNX_FILE, TrainConfig
+    from detector.train import KEEP_RULES, ONNX_FILE, TrainConfig
     from detector.train import train as run_train
 
-    if keep not in ("best", "last"):
-        fail(f"--keep: expected best or last, got '{keep}'")
+    if keep not in KEEP_RULES:
+        fail(f"--keep: expected one of {', '.join(KEEP_RULES)}, got '{keep}'")
     if init is not None and not init.is_file():
         fail(f"--init {init}: no such file")
     items = _load(data, "train")

@@ -19,6 +19,7 @@ from workers.vision.detector import INPUT_HEIGHT, INPUT_WIDTH, MIN_SCORE, Letter
 CHECKPOINT = "model.pt"
 ONNX_FILE = "hub_detector.onnx"
 HISTORY = "history.jsonl"
+KEEP_RULES = ("best", "last")  # TrainConfig.keep
 
 
 @dataclass
@@ -161,7 +162,7 @@ def train(train_items: list[LabelledImage], val_items: list[LabelledImage], out:
     times per pass, take config.photo_aug."""
     from tqdm import tqdm
 
-    if config.keep not in ("best", "last"):
+    if config.keep not in KEEP_RULES:
         raise ValueError(f"keep: expected 'best' or 'last', got '{config.keep}'")
     torch.set_num_threads(config.threads)
     _seed(config.seed)
@@ -180,7 +181,7 @@ def train(train_items: list[LabelledImage], val_items: list[LabelledImage], out:
     steps = config.steps_per_epoch or math.ceil(len(train_inputs) / config.batch)
     optimiser = torch.optim.AdamW(net.parameters(), lr=config.lr, weight_decay=config.weight_decay)
     schedule = torch.optim.lr_scheduler.OneCycleLR(optimiser, config.lr, total_steps=config.epochs * steps, pct_start=0.1)
-    best, best_epoch, kept, history = math.inf, -1, -1, []
+    best, best_epoch, history = math.inf, -1, []
     (out / HISTORY).write_text("")
     for epoch in range(1, config.epochs + 1):
         t0 = time.perf_counter()
@@ -212,12 +213,12 @@ def train(train_items: list[LabelledImage], val_items: list[LabelledImage], out:
         if improved:
             best, best_epoch = val["loss"], epoch
         if improved or config.keep == "last":
-            kept = epoch
             torch.save({"state_dict": net.state_dict(), "width": config.width, "epoch": epoch, "val": val}, out / CHECKPOINT)
         elif epoch - best_epoch >= config.patience:
             echo(f"early stop: no better validation loss since epoch {best_epoch}")
             break
     export(out / CHECKPOINT, out / ONNX_FILE)
+    kept = best_epoch if config.keep == "best" else len(history)
     return {"best_epoch": best_epoch, "best_val_loss": best, "kept_epoch": kept,
             "kept_val_loss": history[kept - 1]["val_loss"], "history": history}
 

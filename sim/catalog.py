@@ -76,10 +76,14 @@ _CAMERA_MOUNTS = {
 }
 
 
+def _camera_side(position: str) -> float:
+    """+1 for the left wheels (the camera on +Y, world Y = Z x X with X forward), -1 for the right."""
+    return 1.0 if position in ("FL", "RL") else -1.0
+
+
 def station_camera(position: str) -> Camera:
     dx, distance, height, aim, yaw_mm, roll, fx, cx, cy, dist = _CAMERA_MOUNTS[position]
-    side = 1.0 if position in ("FL", "RL") else -1.0  # left wheels: camera on +Y
-    centre = np.array([dx, side * distance, height])
+    centre = np.array([dx, _camera_side(position) * distance, height])
     target = np.array([dx + yaw_mm, 0.0, aim])
     R = look_at_rotation(centre, target, roll_deg=roll)
     K = np.array([[fx, 0.0, cx], [0.0, fx * 1.0004, cy], [0.0, 0.0, 1.0]])
@@ -111,9 +115,9 @@ def oblique_station(view_deg: float, distance_mm: float, height_mm: float = 450.
     angle = np.deg2rad(view_deg)
     cameras = {}
     for pos in POSITIONS:
-        side = 1.0 if pos in ("FL", "RL") else -1.0  # left wheels: camera on +Y
         ahead = 1.0 if pos in ("FL", "FR") else -1.0  # front wheels seen from ahead (+X), rear from behind
-        centre = np.array([ahead * distance_mm * np.sin(angle), side * distance_mm * np.cos(angle), height_mm])
+        centre = np.array([ahead * distance_mm * np.sin(angle), _camera_side(pos) * distance_mm * np.cos(angle),
+                           height_mm])
         R = look_at_rotation(centre, np.array([ahead * aim_dx_mm, 0.0, aim_z_mm]))
         cameras[pos] = Camera(image_size=(2048, 1536), K=K, dist=dist, R=R, t=-R @ centre)
     return Station(station_id=f"OBLIQUE-{view_deg:g}-{distance_mm:g}", cameras=cameras)

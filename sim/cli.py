@@ -8,7 +8,7 @@ from typing import Optional
 
 import typer
 
-from sim.catalog import MODELS, default_station
+from sim.catalog import MODELS, default_station, oblique_station
 from sim.dataset import read_truth, render_set
 from sim.scene import SCENARIOS
 from wheelarch.console import fail
@@ -79,8 +79,6 @@ def export_station(
 ) -> None:
     """Write the built-in station (interfaces.md station.json), or with --view-angle an oblique one
     (three-quarter views of each wheel: training frames for the detector, not a measuring station)."""
-    from sim.catalog import oblique_station
-
     try:
         station = default_station() if view_angle is None else \
             oblique_station(view_angle, distance_mm, height_mm, aim_dx_mm, aim_z_mm)
