@@ -21,6 +21,7 @@ class Scenario(str, Enum):
     lab = "lab"
     extreme = "extreme"
     moving = "moving"
+    cladding = "cladding"
 
 
 class Inputs(str, Enum):

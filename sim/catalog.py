@@ -6,11 +6,12 @@ adds what the renderer needs to draw the car (tyre size, arch shape, body type).
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 
-from workers.vision.config import POSITIONS, Station, VehicleModel
+from workers.vision.config import POSITIONS, ArchStructure, Station, VehicleModel
 from workers.vision.geometry import Camera, look_at_rotation
 
 INCH_MM = 25.4
@@ -26,7 +27,7 @@ class WheelDesign:
     cladding_mm: float  # width of black plastic arch cladding (0 = none)
 
 
-def _model(code, name, body, rim_in, lip, front, rear) -> VehicleModel:
+def _model(code, name, body, rim_in, lip, front, rear, cladding_mm=0.0) -> VehicleModel:
     return VehicleModel(
         code=code,
         name=name,
@@ -35,6 +36,7 @@ def _model(code, name, body, rim_in, lip, front, rear) -> VehicleModel:
         lip_offset_mm=lip,
         nominal_mm={"FL": front, "FR": front, "RL": rear, "RR": rear},
         tolerance_mm=1.0,
+        arch_structure=ArchStructure(cladding_mm=cladding_mm, source="design"),
     )
 
 
@@ -46,8 +48,8 @@ MODELS: dict[str, VehicleModel] = {
         _model("A", "Sedan A", "sedan", 17, 30.0, 765.0, 770.0),
         _model("B", "Sedan B", "sedan", 18, 32.0, 795.0, 801.0),
         _model("C", "Sedan C", "sedan", 18, 28.0, 845.0, 849.0),
-        _model("D", "SUV D", "suv", 19, 45.0, 875.0, 882.0),
-        _model("E", "SUV E", "suv", 18, 40.0, 825.0, 831.0),
+        _model("D", "SUV D", "suv", 19, 45.0, 875.0, 882.0, cladding_mm=45.0),
+        _model("E", "SUV E", "suv", 18, 40.0, 825.0, 831.0, cladding_mm=35.0),
         _model("F", "Sedan F", "sedan", 16, 25.0, 710.0, 714.0),
         _model("G", "SUV G", "suv", 17, 38.0, 805.0, 812.0),
     )
@@ -62,6 +64,19 @@ DESIGNS: dict[str, WheelDesign] = {
     "F": WheelDesign(205, 0.55, "round", 0.0),
     "G": WheelDesign(225, 0.65, "squared", 0.0),
 }
+
+# The cladding scenario's band widths per model (sim.scene SCENARIOS["cladding"]): D and E as
+# designed, the others given bands that span the 20-80 mm of real SUVs and crossovers. Its
+# recipes state them (cladding_recipes), as a plant's drawings would.
+CLADDING_MM = {"A": 20.0, "B": 28.0, "C": 60.0, "D": 45.0, "E": 35.0, "F": 70.0, "G": 80.0}
+
+
+def cladding_recipes() -> dict[str, VehicleModel]:
+    """The built-in recipes with the cladding scenario's arch structure."""
+    return {code: dataclasses.replace(model, arch_structure=ArchStructure(cladding_mm=CLADDING_MM[code],
+                                                                          source="twin cladding scenario"))
+            for code, model in MODELS.items()}
+
 
 # The built-in station: a 2048x1536 mono camera with a ~5.7 mm lens (3.45 um pixels) per wheel,
 # 1.1 m out from the wheel plane, 380 mm above the floor, pitched up ~7 deg so that one frame

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from sim.catalog import MODELS, default_station
+from sim.catalog import MODELS, cladding_recipes, default_station
 from sim.inputs import INPUT_MODES, perturbed_model, perturbed_station
 from sim.render import encode_image, ray_map, render_frame
 from sim.scene import SCENARIOS, sample_car
@@ -151,7 +151,9 @@ def render_set(scenario: str, count: int, seed: int = 0, station: Station | None
         image_format = "jpg"
     if station is None:
         station = load_station(station_path) if station_path else default_station()
-    models = dict(MODELS) if models is None else dict(models)
+    if models is None:  # the cladding scenario's recipes state its bands, as a plant's would
+        models = cladding_recipes() if scenario == "cladding" else dict(MODELS)
+    models = dict(models)
     cameras = list(station.cameras) if cameras is None else list(cameras)
     for cam in cameras:
         if cam not in station.cameras:

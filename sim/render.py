@@ -41,7 +41,7 @@ ID_NONE, ID_PANEL, ID_LIP_BAND, ID_CLADDING, ID_DOOR_GAP = 0, 1, 2, 3, 4
 ID_LINER, ID_FLOOR, ID_TYRE, ID_FLANGE, ID_SPOKE = 5, 6, 7, 8, 9
 ID_HUB_FACE, ID_HUBCAP, ID_HUBCAP_SLOT, ID_DISC, ID_CALIPER = 10, 11, 12, 13, 14
 ID_BARREL, ID_CAVITY, ID_CENTRE_CAP, ID_BOLT, ID_DARK = 15, 16, 17, 18, 19
-ID_SPOKE_SIDE = 20
+ID_SPOKE_SIDE, ID_MUD_FLAP = 20, 21
 RIM_FINISH_RGB_DARK_SIDES = (0.09, 0.09, 0.095)  # machined rims: the spokes' sides stay painted
 # Anti-aliasing compares classes, not ids: the dim surfaces deep in the wheel well and under the
 # car (liner, floor, underbody, knuckle cavity) meet in soft, low-contrast boundaries only.
@@ -335,6 +335,7 @@ def _palette(car: CarInstance, channels: int) -> np.ndarray:
     rgb = np.ones((PALETTE_SIZE, 3), np.float32)
     rgb[[ID_PANEL, ID_LIP_BAND]] = car.paint_rgb
     rgb[ID_CLADDING] = car.cladding_rgb
+    rgb[ID_MUD_FLAP] = car.mud_flap_rgb
     rgb[ID_FLOOR] = (1.0, 0.98, 0.95)
     rgb[[ID_FLANGE, ID_SPOKE, ID_HUB_FACE, ID_HUBCAP_SLOT]] = car.rim_rgb
     rgb[ID_SPOKE_SIDE] = RIM_FINISH_RGB_DARK_SIDES if car.rim_finish == "machined" else car.rim_rgb
@@ -411,14 +412,15 @@ def _shade_panel(fr: _Frame, x, z, edge_z, dx, dy, dz):
         cladding[near] = z_near < arch_edge_z(car, x_near, car.cladding_mm)
         if np.any(cladding):
             grain = 1.0 + 0.12 * _noise(x[cladding], z[cladding], 0.5, 1.2, car.texture_offset)
-            edge_band = lip_band[cladding]
+            edge_band = lip_band[cladding] & car.cladding_sheen
             gain = np.where(edge_band, np.float32(car.lip_band_gain), np.float32(1.0))
             diffuse[cladding] = (DN_PER_ALBEDO_LUX * irradiance) * grain * gain
             # the moulded lip of the cladding faces down to the light bar: a faint sheen line
+            # (a plain-cut band has none: its lower edge shows by its tone against the well alone)
             sheen = max(0.6 * car.lip_band_spec_dn, 8.0)
             white[cladding] = np.where(edge_band, np.float32(sheen), np.float32(0.0))
             ids[cladding] = ID_CLADDING
-        lip_band &= cladding
+        lip_band &= cladding & car.cladding_sheen
         ids[lip_band] = ID_LIP_BAND
     elif np.any(lip_band):
         diffuse[lip_band] = (DN_PER_ALBEDO_LUX * irradiance * car.lip_band_gain) * flakes[lip_band]
@@ -766,6 +768,16 @@ def _trace(fr: _Frame, dx: np.ndarray, dy: np.ndarray, dz: np.ndarray):
     if p.size:
         diffuse[p], white[p], ids[p] = _shade_panel(fr, x_lip[p], z_lip[p], edge_z[p], dx[p], dy[p], dz[p])
         t_hit[p] = t_lip[p]
+    if car.mud_flap is not None:
+        # rubber hanging in the opening behind the tyre, down from the body
+        front, rear, bottom = car.mud_flap
+        flap = np.flatnonzero(~panel & (t_lip > 0) & (x_lip <= front) & (x_lip >= rear) & (z_lip >= bottom))
+        if flap.size:
+            texture = 1.0 + 0.06 * _noise(x_lip[flap], z_lip[flap], 0.5, 1.0, car.texture_offset)
+            diffuse[flap] = DN_PER_ALBEDO_LUX * (0.8 * fr.lux + LED_DIFFUSE_LUX) * texture
+            ids[flap] = ID_MUD_FLAP
+            t_hit[flap] = t_lip[flap]
+            panel[flap] = True  # traced: not the wheel's
 
     rest = np.flatnonzero(~panel)
     if rest.size:

@@ -10,12 +10,13 @@ X forward, Z up, +Y out of the car's left side, millimetres. s = camera.outboard
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from sim.catalog import INCH_MM, design_for
+from sim.catalog import CLADDING_MM, INCH_MM, design_for
 from workers.vision.config import VehicleModel
 from workers.vision.geometry import Camera
 
@@ -35,9 +36,14 @@ SCENARIOS: dict[str, Scenario] = {
     "lab": Scenario("lab", (500.0, 1500.0), False, (0.0, 2.0), (0.0, 0.0), "lab bench, 500-1500 lux, dust 0-2"),
     "extreme": Scenario("extreme", (50.0, 3000.0), True, (0.0, 10.0), (0.0, 0.0), "50-3000 lux, dust 0-10 mg/m3"),
     "moving": Scenario("moving", (800.0, 1200.0), False, (0.0, 1.0), (0.5, 1.0), "car rolling 0.5-1.0 m/s"),
+    # the gross-error case (issue 23): black or dark grey cladding on light paint, dim and dusty,
+    # where the cladding's lower edge (the arch) fades into the well and its top looks like a lip
+    "cladding": Scenario("cladding", (50.0, 200.0), False, (0.0, 10.0), (0.0, 0.0),
+                         "arch cladding 20-80 mm on white, silver, pearl; 50-200 lux, dust 0-10 mg/m3"),
 }
 
-ARCH_SHAPES = ("round", "flat", "squared", "asymmetric")
+ARCH_SHAPES = ("round", "flat", "squared", "asymmetric", "trapezoid")
+CLADDING_ARCH_SHAPES = ("trapezoid", "squared", "round")
 RIM_STYLES = ("five_spoke", "twin_spoke", "mesh", "steel_hubcap")
 RIM_FINISHES = ("silver", "machined", "anthracite", "black")
 
@@ -50,7 +56,12 @@ PAINTS: dict[str, tuple[tuple[float, float, float], float]] = {
     "blue": ((0.035, 0.085, 0.33), 0.06),
     "grey": ((0.17, 0.18, 0.19), 0.08),
     "metallic_grey": ((0.28, 0.285, 0.29), 0.14),
+    "pearl": ((0.74, 0.73, 0.69), 0.06),
 }
+# the paints every scenario draws from (pearl only where the cladding scenario asks for it, so that
+# the other scenarios' cars stay as they were drawn before it existed)
+BODY_PAINTS = ("black", "white", "silver", "red", "blue", "grey", "metallic_grey")
+CLADDING_PAINTS = ("white", "silver", "pearl")
 RIM_FINISH_RGB = {
     "silver": (0.52, 0.53, 0.55),
     "machined": (0.70, 0.70, 0.70),
@@ -166,6 +177,11 @@ class CarInstance:
     jpeg_quality: int
     texture_offset: tuple[float, float]
     scenario: str = "field"
+    arch_side_slope: float = 0.0  # trapezoid arches: dz/dx of the straight sides below the flat top
+    cladding_sheen: bool = True  # the cladding's moulded lower edge catches the light bar as a faint line
+    # a mud flap behind the tyre, in the lip plane: (front X, rear X, bottom Z) mm, None = none
+    mud_flap: tuple[float, float, float] | None = None
+    mud_flap_rgb: tuple[float, float, float] = (0.04, 0.04, 0.042)
 
     @property
     def lip_plane_y(self) -> float:
@@ -208,6 +224,17 @@ def arch_edge_z(car: CarInstance, x: np.ndarray | float, grow_mm: float = 0.0) -
         dc = np.clip(axi - f(flat_half), f(0.0), f(corner))
         corner_z = f(corner_centre_z) + np.sqrt(np.maximum(f(corner * corner) - dc * dc, f(0.0)))
         z = np.where(axi <= f(flat_half), f(top) - f(car.arch_top_curvature) * xi * xi, corner_z)
+        return np.where(axi < f(half), z, f(-np.inf))
+    if car.arch_shape == "trapezoid":
+        # a flat top and straight sides sloping down and out; a band grown by grow_mm is offset
+        # along the sides' normal, so it is grow_mm * sqrt(1 + slope^2) higher there (mitred corners)
+        slope = car.arch_side_slope
+        top = car.arch_base_z + car.arch_rise_mm
+        flat_half = car.arch_half_width_front_mm - car.arch_rise_mm / slope
+        side_lift = grow_mm * math.sqrt(1.0 + slope * slope)
+        half = flat_half + (car.arch_rise_mm + side_lift) / slope
+        z = np.minimum(f(top + grow_mm) - f(car.arch_top_curvature) * xi * xi,
+                       f(top + side_lift) - f(slope) * (axi - f(flat_half)))
         return np.where(axi < f(half), z, f(-np.inf))
     half = np.where(xi >= 0, f(car.arch_half_width_front_mm + grow_mm), f(car.arch_half_width_rear_mm + grow_mm))
     rise = f(car.arch_rise_mm + grow_mm)
@@ -269,6 +296,22 @@ def _sample_arch(rng: np.random.Generator, shape: str, height: float, hub_x: flo
         return dict(arch_apex_x=arch_centre_x, arch_base_z=base, arch_rise_mm=top - base,
                     arch_half_width_front_mm=half, arch_half_width_rear_mm=half, arch_exponent=2.0,
                     arch_corner_radius_mm=corner, arch_top_curvature=curvature)
+    if shape == "trapezoid":
+        half = tyre_radius + float(rng.uniform(60.0, 100.0))
+        flat_half = float(rng.uniform(70.0, 170.0))
+        curvature = float(rng.uniform(0.0, 12.0)) / (flat_half * flat_half)
+        xi = hub_x - arch_centre_x
+        top = height + curvature * xi * xi
+        # the steepest side that still clears the tyre (a circle about the hub) by 15 mm
+        dx = np.linspace(flat_half, half, 64)
+        tyre_z = hub_z + np.sqrt(np.maximum(tyre_radius**2 - (dx - abs(xi)) ** 2, 0.0))
+        clear = (top - tyre_z - 15.0) / (dx - flat_half + 1e-9)
+        slope = min(float(np.tan(np.deg2rad(rng.uniform(30.0, 55.0)))), float(np.min(clear[1:])))
+        slope = max(slope, 0.2)
+        return dict(arch_apex_x=arch_centre_x, arch_base_z=top - (half - flat_half) * slope,
+                    arch_rise_mm=(half - flat_half) * slope, arch_half_width_front_mm=half,
+                    arch_half_width_rear_mm=half, arch_exponent=2.0, arch_corner_radius_mm=0.0,
+                    arch_top_curvature=curvature, arch_side_slope=slope)
     raise ValueError(f"unknown arch shape '{shape}' (expected one of {', '.join(ARCH_SHAPES)})")
 
 
@@ -317,13 +360,15 @@ def sample_car(model: VehicleModel, position: str, camera: Camera, scenario: str
     hub_y = _uniform(rng, -5.0, 5.0)
     hub_z = tyre_radius - _uniform(rng, 8.0, 15.0) + float(rng.normal(0.0, 0.5))
     height = sample_arch_height(model, position, rng, out_of_tolerance_fraction, process_sd_mm)
-    arch = _sample_arch(rng, design.arch_shape, height, hub_x, hub_z, tyre_radius)
+    # the cladding scenario varies the arch per car (the other scenarios keep the model's design)
+    shape = str(rng.choice(CLADDING_ARCH_SHAPES)) if scenario == "cladding" else design.arch_shape
+    arch = _sample_arch(rng, shape, height, hub_x, hub_z, tyre_radius)
 
     lip = model.lip_offset_mm
     # the tyre's outermost point must stay behind the body panel (lip plane)
     bulge = _uniform(rng, 14.0, min(24.0, lip - 2.0))
 
-    paint_name = str(rng.choice(list(PAINTS)))
+    paint_name = str(rng.choice(BODY_PAINTS))
     paint_rgb, metallic = PAINTS[paint_name]
     if metallic == 0.0 and rng.random() < 0.25:
         metallic = 0.05  # some solid colours come as metallic variants
@@ -376,7 +421,7 @@ def sample_car(model: VehicleModel, position: str, camera: Camera, scenario: str
     image_format = "jpg" if rng.random() < 0.35 else "png"
     texture_offset = (float(rng.uniform(0, 10000)), float(rng.uniform(0, 10000)))
 
-    return CarInstance(
+    car = CarInstance(
         model_code=model.code,
         position=position,
         outboard_sign=s,
@@ -391,7 +436,7 @@ def sample_car(model: VehicleModel, position: str, camera: Camera, scenario: str
         lip_offset_mm=lip,
         arch_height_mm=height,
         nominal_mm=float(model.nominal_mm[position]),
-        arch_shape=design.arch_shape,
+        arch_shape=shape,
         **arch,
         sill_z=_uniform(rng, 150.0, 220.0),
         cladding_mm=float(design.cladding_mm),
@@ -461,4 +506,34 @@ def sample_car(model: VehicleModel, position: str, camera: Camera, scenario: str
         jpeg_quality=int(rng.integers(85, 96)),
         texture_offset=texture_offset,
         scenario=scenario,
+    )
+    return _with_cladding(car, model, rng) if scenario == "cladding" else car
+
+
+def _with_cladding(car: CarInstance, model: VehicleModel, rng: np.random.Generator) -> CarInstance:
+    """The cladding scenario's car: a black or dark grey band of the model's width (sim.catalog
+    CLADDING_MM, +-0.5 mm as moulded) round the arch of a light car, half with a mud flap behind
+    the tyre, half without the moulded edge's sheen (the lower edge then shows by its tone alone),
+    in front of a wheel-well liner from black to grey felt."""
+    paint_name = str(rng.choice(CLADDING_PAINTS))
+    paint_rgb, metallic = PAINTS[paint_name]
+    grey = float(rng.uniform(0.030, 0.042)) if rng.random() < 0.6 else float(rng.uniform(0.06, 0.10))
+    flap = None
+    if rng.random() < 0.5:
+        front = car.hub_x - car.tyre_radius_mm - float(rng.uniform(5.0, 30.0))
+        flap = (front, front - float(rng.uniform(180.0, 260.0)), float(rng.uniform(90.0, 160.0)))
+    return dataclasses.replace(
+        car,
+        paint_name=paint_name,
+        paint_rgb=tuple(float(c) for c in paint_rgb),
+        paint_metallic=float(metallic),
+        cladding_mm=float(CLADDING_MM[model.code] + np.clip(rng.normal(0.0, 0.25), -0.5, 0.5))
+        if model.code in CLADDING_MM else float(rng.uniform(20.0, 80.0)),
+        cladding_rgb=(grey, grey * 1.02, grey * 1.08),
+        cladding_sheen=bool(rng.random() < 0.5),
+        mud_flap=flap,
+        mud_flap_rgb=(float(rng.uniform(0.03, 0.05)),) * 3,
+        # felt liners are grey: in the well's shade some match the band's tone, and its lower edge
+        # is then as faint as the haze makes it (the frames the issue's +51 mm came from)
+        liner_albedo=float(rng.uniform(0.03, 0.12)),
     )

@@ -166,7 +166,8 @@ def test_overview_shows_the_api_figures(chromium, api_server, tokens, spc_series
 def test_viewer_sees_no_edit_controls_and_an_engineer_edit_makes_a_version(chromium, api_server, tokens, spc_series):
     engineer = bearer(tokens["engineer"])
     recipe = {"code": "DASHR", "name": "Dashboard test", "body": "sedan", "rim_diameter_mm": 431.8, "lip_offset_mm": 30.0,
-              "nominal_mm": {"FL": 765.0, "FR": 765.0, "RL": 770.0, "RR": 770.0}, "tolerance_mm": 1.0}
+              "nominal_mm": {"FL": 765.0, "FR": 765.0, "RL": 770.0, "RR": 770.0}, "tolerance_mm": 1.0,
+              "arch_structure": {"cladding_mm": 40.0, "source": "drawing"}}
     assert httpx.post(f"{api_server}/api/v1/vehicle-models", json=recipe, headers=engineer).status_code == 201
 
     viewer = open_as(chromium, api_server, tokens, "viewer", "recipes?code=DASHR")
@@ -194,11 +195,22 @@ def test_viewer_sees_no_edit_controls_and_an_engineer_edit_makes_a_version(chrom
     assert current["version"] == 2 and current["tolerance_mm"] == 1.5 and current["created_by"] == "user:engineer-1"
     assert current["process_tolerance_mm"] == 8.0 and current["left_right_limit_mm"] == 4.0
     assert current["process_tolerance_by_position_mm"] == {"RL": 6.0} and current["rim_diameter_u_mm"] == 0.0
+    # an edit elsewhere keeps the arch structure as it was (the lip guard depends on it)
+    assert current["arch_structure"] == {"version": 1, "cladding_mm": 40.0, "steps": ["well", "band", "panel"],
+                                         "source": "drawing"}
     # a specification narrower than the measurement requirement: refused, named, and no version added
     page.fill("#recipe-form input[name=process_tolerance_mm]", "1")
     page.click("#save-recipe")
     assert "process_tolerance_mm" in page.inner_text("#recipe-form [role=alert]")
     assert api(api_server, tokens, "/vehicle-models/DASHR")["version"] == 2
+    # a new band width is a new revision of the structure, named by who made it
+    page.fill("#recipe-form input[name=process_tolerance_mm]", "8")
+    page.fill("#recipe-form input[name=cladding_mm]", "45")
+    page.click("#save-recipe")
+    page.wait_for_selector("text=DASHR · Dashboard test — version 3")
+    structure = api(api_server, tokens, "/vehicle-models/DASHR")["arch_structure"]
+    assert structure["cladding_mm"] == 45.0 and structure["version"] == 2 and structure["source"].startswith("recipe editor")
+    assert "structure v2: well → band → panel" in page.inner_text("#arch-structure")
     page.screenshot(path=str(SHOTS / "recipes-engineer.png"), full_page=True)
     # a calibration edit on a station of this test's own (TWIN-1's cameras measure the other tests' cars)
     station = httpx.get(f"{api_server}/api/v1/stations/TWIN-1/export", headers=engineer).json()

@@ -22,7 +22,7 @@ from sim.cli import app
 from sim.dataset import read_truth, render_set
 from sim.render import (ID_CLADDING, ID_LIP_BAND, ID_PANEL, RIM_IDS, aa_sample_offsets, render_frame,
                         render_radiance, render_repeat, rim_edge_points, surface_ids, truth_for)
-from sim.scene import ARCH_SHAPES, SCENARIOS, arch_edge_z, sample_car
+from sim.scene import ARCH_SHAPES, CLADDING_ARCH_SHAPES, CLADDING_PAINTS, SCENARIOS, arch_edge_z, sample_car
 from workers.vision.config import Station
 from workers.vision.geometry import Camera
 
@@ -77,7 +77,8 @@ def test_arch_edge_passes_through_the_measured_point(code):
 
 
 def test_all_arch_shapes_are_used():
-    assert {d.arch_shape for d in DESIGNS.values()} == set(ARCH_SHAPES)
+    # the models' designs, and the cladding scenario's trapezoid arches
+    assert {d.arch_shape for d in DESIGNS.values()} | set(CLADDING_ARCH_SHAPES) == set(ARCH_SHAPES)
 
 
 def test_asymmetric_apex_is_displaced_from_the_hub():
@@ -138,7 +139,9 @@ def test_scenarios_set_their_conditions():
         assert all(sc.dust_mg_m3[0] <= c.dust_mg_m3 <= sc.dust_mg_m3[1] for c in cars)
         assert all(sc.speed_m_s[0] <= c.speed_m_s <= sc.speed_m_s[1] for c in cars)
         # appearance varies in every scenario
-        assert len({c.rim_style for c in cars}) >= 3 and len({c.paint_name for c in cars}) >= 4
+        assert len({c.rim_style for c in cars}) >= 3
+        paints = {c.paint_name for c in cars}
+        assert paints == set(CLADDING_PAINTS) if name == "cladding" else len(paints) >= 4
         assert {c.colour for c in cars} == {True, False} and {c.image_format for c in cars} == {"png", "jpg"}
     with pytest.raises(ValueError, match="unknown scenario"):
         sample_car(MODELS["A"], "FL", camera, "nope", np.random.default_rng(0))

@@ -26,6 +26,30 @@ class ConfigError(ValueError):
     """A station or recipe document that cannot be used; the message names the field."""
 
 
+MAX_CLADDING_MM = 200.0
+
+
+@dataclass(frozen=True)
+class ArchStructure:
+    """What the plant knows of the arch above the tyre (a drawing, or learned from the master car):
+    the steps a profile up the lip plane meets, well -> panel without cladding, well -> band ->
+    panel with a cladding band `cladding_mm` wide. The lip guard (workers.vision.lip) holds a
+    candidate edge to it. `version` counts the structure's own revisions (a re-learned width is a
+    new one), `source` says where it came from."""
+
+    cladding_mm: float  # width of the band round the opening at the arch's top; 0: no cladding
+    version: int = 1
+    source: str = ""
+
+    @property
+    def steps(self) -> tuple[str, ...]:
+        return ("well", "band", "panel") if self.cladding_mm > 0 else ("well", "panel")
+
+    def to_dict(self) -> dict:
+        return {"version": self.version, "cladding_mm": self.cladding_mm, "steps": list(self.steps),
+                "source": self.source}
+
+
 @dataclass(frozen=True)
 class VehicleModel:
     code: str
@@ -41,6 +65,7 @@ class VehicleModel:
     left_right_limit_mm: float | None = None
     rim_diameter_u_mm: float = 0.0  # standard uncertainties (1 sigma) of the two recipe values
     lip_offset_u_mm: float = 0.0
+    arch_structure: ArchStructure | None = None  # None: not known (every v1.1 file)
 
     def process_tolerance(self, position: str) -> float:
         """The ride-height specification's half width at one wheel position."""
@@ -64,6 +89,8 @@ class VehicleModel:
             doc["process_tolerance_by_position_mm"] = dict(self.process_tolerance_by_position_mm)
         if self.left_right_limit_mm is not None:
             doc["left_right_limit_mm"] = self.left_right_limit_mm
+        if self.arch_structure is not None:
+            doc["arch_structure"] = self.arch_structure.to_dict()
         return doc
 
 
@@ -240,7 +267,30 @@ def parse_vehicle_model(doc, where: str = "vehicle_model") -> VehicleModel:
                                                                     positive=True),
         rim_diameter_u_mm=_number(doc.get("rim_diameter_u_mm", 0.0), f"{where}.rim_diameter_u_mm", non_negative=True),
         lip_offset_u_mm=_number(doc.get("lip_offset_u_mm", 0.0), f"{where}.lip_offset_u_mm", non_negative=True),
+        arch_structure=None if doc.get("arch_structure") is None else parse_arch_structure(
+            doc["arch_structure"], f"{where}.arch_structure"),
     )
+
+
+def parse_arch_structure(doc, where: str) -> ArchStructure:
+    if not isinstance(doc, dict):
+        raise ConfigError(f"{where}: expected an object with cladding_mm")
+    cladding = _number(_require(doc, "cladding_mm", where), f"{where}.cladding_mm", non_negative=True)
+    if cladding > MAX_CLADDING_MM:
+        raise ConfigError(f"{where}.cladding_mm: {cladding} mm is wider than any cladding band (at most "
+                          f"{MAX_CLADDING_MM:.0f} mm)")
+    version = doc.get("version", 1)
+    if isinstance(version, bool) or not isinstance(version, int) or version < 1:
+        raise ConfigError(f"{where}.version: expected a positive integer")
+    source = doc.get("source", "")
+    if not isinstance(source, str) or len(source) > 200:
+        raise ConfigError(f"{where}.source: expected a string of at most 200 characters")
+    structure = ArchStructure(cladding_mm=cladding, version=version, source=source)
+    steps = doc.get("steps")
+    if steps is not None and steps != list(structure.steps):
+        raise ConfigError(f"{where}.steps: {steps} does not follow from cladding_mm {cladding} "
+                          f"(expected {list(structure.steps)})")
+    return structure
 
 
 def parse_vehicle_models(doc) -> dict[str, VehicleModel]:

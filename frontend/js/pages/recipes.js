@@ -25,6 +25,13 @@ function editor(recipe, me, saved) {
       if (type === "text") doc[name] = value;
       else if (type === "number" || value !== "") doc[name] = Number(value);
     }
+    // the arch structure (the lip guard's): kept as it is unless its width changes, which makes a new revision of it
+    const cladding = data.get("cladding_mm");
+    const structure = recipe.arch_structure;
+    if (cladding !== "") {
+      doc.arch_structure = structure && Number(cladding) === structure.cladding_mm ? structure
+        : { cladding_mm: Number(cladding), version: (structure?.version || 0) + 1, source: `recipe editor, ${me.name}` };
+    }
     for (const p of POSITIONS) {
       doc.nominal_mm[p] = Number(data.get(`nominal_${p}`));
       const own = data.get(`process_tolerance_${p}`);
@@ -37,6 +44,11 @@ function editor(recipe, me, saved) {
   } },
   h("div", { class: "filters" }, FIELDS.map(([name, label, type]) => h("label", {}, label, input(name, type, recipe[name])))),
   h("div", { class: "filters" }, POSITIONS.map((p) => h("label", {}, `nominal ${p} mm`, input(`nominal_${p}`, "number", recipe.nominal_mm[p])))),
+  h("div", { class: "filters" }, h("label", {}, "arch cladding band mm (0: none, empty: unknown)",
+    input("cladding_mm", "optional", recipe.arch_structure?.cladding_mm)),
+  h("span", { class: "note", id: "arch-structure" }, recipe.arch_structure
+    ? `structure v${recipe.arch_structure.version}: ${recipe.arch_structure.steps.join(" → ")}${recipe.arch_structure.source ? ` (${recipe.arch_structure.source})` : ""}`
+    : "structure unknown: the lip is not held to a band's edges")),
   h("div", { class: "filters" }, POSITIONS.map((p) => h("label", {}, `spec ± ${p} mm (empty: the recipe's)`,
     input(`process_tolerance_${p}`, "optional", byPosition[p])))),
   h("p", { class: "note" }, "a car is judged against the ride-height spec, nominal ± spec, with each height's uncertainty U (ISO 14253-1); " +
