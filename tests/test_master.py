@@ -112,3 +112,24 @@ def test_no_measurable_image_exits_2(master_frame, tmp_path):
     assert "no image of the master car could be measured: too_dark" in res.output
     assert not out.exists()
 
+
+
+@pytest.mark.parametrize("code, cladding_mm", [("D", 45.0), ("A", 0.0)])
+def test_the_master_car_shows_the_arch_structure_and_it_is_written_into_the_recipe(field_set, tmp_path, code,
+                                                                                   cladding_mm):
+    truth, lines = field_set
+    folder = truth.parent
+    line = next(ln for ln in lines if (ln["camera"], ln["model"]) == ("FL", code))
+    out, recipe_out = tmp_path / "station2.json", tmp_path / "models2.json"
+    res = _master(folder, folder / line["image"], "--camera", "FL", "--model-code", code, "--reference-mm",
+                  line["arch_height_mm"], "--out", out, "--recipe-out", recipe_out, "--json")
+    assert res.exit_code == 0, res.output
+    report = json.loads(res.stdout)
+    learned = report["arch_structure"]
+    # the twin's band is 45 mm wide where the arch is grown outward, at the arch's top
+    assert learned["cladding_mm"] == pytest.approx(cladding_mm, abs=1.0)
+    assert learned["version"] == 2 and learned["source"].startswith("master car")
+    written = {r["code"]: r for r in json.loads(recipe_out.read_text())}
+    original = {r["code"]: r for r in json.loads((folder / "models.json").read_text())}
+    assert written[code]["arch_structure"] == learned
+    assert {c: r for c, r in written.items() if c != code} == {c: r for c, r in original.items() if c != code}

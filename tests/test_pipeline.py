@@ -245,9 +245,9 @@ def _set_frame(seed, scenario, position, code, index):
     return image, car
 
 
-def _measured_set_frame(seed, scenario, position, code, index):
+def _measured_set_frame(seed, scenario, position, code, index, model=None):
     image, car = _set_frame(seed, scenario, position, code, index)
-    result = measure_frame(image, prepare_camera(default_station().cameras[position]), MODELS[code], position)
+    result = measure_frame(image, prepare_camera(default_station().cameras[position]), model or MODELS[code], position)
     return result, car
 
 
@@ -354,13 +354,18 @@ def test_a_lip_under_a_cladding_darker_than_the_well_is_found():
     assert abs(result.arch_height_raw_mm - car.arch_height_mm) <= 0.1
 
 
-def test_a_claddings_top_far_above_the_nominal_is_doubted():
+def test_a_claddings_top_far_above_the_nominal_gives_way_to_the_arch_below_it():
     """An SUV with 35 mm of black cladding under 5.8 mg/m3 of dust (extreme set, seed 16): the arch
     edge below the cladding is a 3-level rise, too faint to be the lip, and the cladding's top was
-    measured instead: +35 mm, accepted. So far from the nominal, with a sharp rise near it, the
-    frame is doubted, not measured."""
+    measured instead: +35 mm, accepted. The recipe's structure puts the arch 35 mm below the edge
+    found: too faint for one line, it is found on the mean of the top's lines shifted down (-0.39
+    mm). Without the structure, the distance from the nominal with a sharp rise near it doubts
+    the frame."""
     result, car = _measured_set_frame(16, "extreme", "RL", "E", 0)
     assert car.cladding_mm >= 30.0 and car.dust_mg_m3 > 5.0
+    assert result.ok and abs(result.arch_height_raw_mm - car.arch_height_mm) < 0.5
+    unknown = dataclasses.replace(MODELS["E"], arch_structure=None)
+    result, _ = _measured_set_frame(16, "extreme", "RL", "E", 0, model=unknown)
     assert result.reason == "lip_ambiguous"
     assert "from the recipe's nominal" in result.detail
 

@@ -307,7 +307,7 @@ def correction(
 
 MASTER_USAGE = ("wheelarch calibrate master IMAGE [IMAGE ...] --station station.json --camera FL "
                 "--vehicle-model model.json [--model-code A] --reference-mm H [H ...] [--reference-u-mm U] "
-                "--out station2.json [--json]")
+                "--out station2.json [--recipe-out model2.json] [--json]")
 
 
 @app.command(context_settings={"allow_extra_args": True, "ignore_unknown_options": True,
@@ -334,6 +334,8 @@ def master(ctx: typer.Context) -> None:
     parser.add_argument("--reference-u-mm", type=float, default=0.0,
                         help="standard uncertainty of the reference heights (CMM or fixture), mm")
     parser.add_argument("--out", type=Path, required=True)
+    parser.add_argument("--recipe-out", type=Path,
+                        help="write the recipe file with this model's arch structure as the master car shows it")
     parser.add_argument("--json", action="store_true", help="print the calibration as one JSON object")
     if "--help" in ctx.args or "-h" in ctx.args:
         typer.echo(parser.format_help())
@@ -360,7 +362,12 @@ def master(ctx: typer.Context) -> None:
     doc = _read_json(args.station, "station")  # every field kept as the file has it, this one set
     doc["cameras"][args.camera].setdefault("model_corrections", {})[model.code] = {
         "b": result.correction.b, "u_mm": result.correction.u_mm}
+    if args.recipe_out is not None and result.structure is None:
+        fail(f"calibrate master: the master car's frames disagree on the arch's cladding band (widths "
+             f"{result.band_widths_mm} mm): nothing written, the recipe keeps its structure")
     _write_json(args.out, doc)
+    if args.recipe_out is not None:
+        _write_recipe_structure(args.vehicle_model, args.recipe_out, model.code, result.structure.to_dict())
     for path, reason in zip(args.images, result.reasons):
         if reason is not None:
             typer.echo(f"rejected {path}: {reason}", err=True)
@@ -370,4 +377,17 @@ def master(ctx: typer.Context) -> None:
         typer.echo(f"camera {args.camera} model {model.code}: offset b {result.correction.b:+.4f} mm, "
                    f"u {result.correction.u_mm:.4f} mm from {result.frames_used} of {result.frames_total} images; "
                    f"wrote {args.out}")
+        if result.structure is not None:
+            typer.echo(f"arch structure: cladding {result.structure.cladding_mm:g} mm (v{result.structure.version}, "
+                       f"{result.structure.source})" + (f"; wrote {args.recipe_out}" if args.recipe_out else ""))
     raise typer.Exit(0)
+
+
+def _write_recipe_structure(source: Path, out: Path, code: str, structure: dict) -> None:
+    """The recipe file as it is, with one recipe's arch_structure set (one object or an array)."""
+    doc = _read_json(source, "vehicle model")
+    recipes = doc if isinstance(doc, list) else [doc]
+    for recipe in recipes:
+        if recipe.get("code") == code:
+            recipe["arch_structure"] = structure
+    _write_json(out, doc)

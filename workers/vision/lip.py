@@ -63,6 +63,23 @@ MIN_STEP_RATIO = 1.2  # the lip is at least this much brighter than the well bel
 FAINT_STEP_DN, FAINT_STEP_RATIO = 4.0, 1.3  # or a fainter step, brighter in ratio,
 FAINT_STEP_SHARPNESS = 0.95  # and as sharp as a blurred step (the lips found so: 1.05-1.17)
 MAX_LIP_CANDIDATES = 3  # clear steps tried as the lip, lowest first
+# a cladding's band edges are looked for this far (or this share of its width) about where the
+# recipe's width puts them: a moulded band's width holds to a mm or two, the arch's growth
+# outward is not quite vertical at the hub's X, and a recipe's width may be a drawing's
+CLADDING_TOLERANCE_MM, CLADDING_TOLERANCE_SHARE = 6.0, 0.15
+# a band's lower edge found on the mean of the top's lines (_guided_lower_edge) must drop the
+# residual by this many noise variances from the background's slope alone (a t of ~12) and be this
+# many grey levels (an 8-bit step of 0.3 on the mean of ~150 lines stands clear of their noise);
+# its place's standard error is from this many bootstrap resamples of the lines
+GUIDED_EVIDENCE, GUIDED_MIN_STEP_DN, GUIDED_BOOTSTRAP = 150.0, 0.3, 24
+GUIDED_LINES, GUIDED_MAX_SE_MM = 160, 0.45  # lines across the top's span; a place less sure than this is no lip
+# what the lines' scatter does not show of a guided edge's place: the band's width is not quite
+# constant along the arch, and its faint step not quite a blurred step (guided errors on the twin
+# scattered 0.16 mm about a bias of 0.03 where the bootstrap alone said 0.12: 89 % covered)
+GUIDED_MODEL_U_MM = 0.12
+# a band learned from a master car: its top 12-200 mm above the arch (a lip band's top lies lower,
+# within 8 mm), the tones of band and panel (read over BAND_TONE_MM) this far apart in ratio
+MIN_BAND_MM, MAX_BAND_MM, BAND_TONE_MM, BAND_MIN_RATIO = 12.0, 200.0, 20.0, 1.5
 FAR_FROM_NOMINAL_MM = 20.0  # a lip further from the nominal than any build scatter (a wrong spring, a wrong edge)
 NEAR_NOMINAL_MM, SHARP_RISE_DN = 15.0, 3.0  # is doubted where a sharp rise of this many grey levels lies this near it
 STRONG_STEP_SHARE = 0.5  # of the strongest step's slope: a step this steep may be the lip, the well lies below it
@@ -124,10 +141,12 @@ def _clear_step(dark, bright, black, sharp_edge=False):
 def find_lip(
     grey: np.ndarray, camera: Camera, hub_world: np.ndarray, plane_y_mm: float, rim_radius_mm: float,
     lip_offset_mm: float, nominal_mm: float, blur_px: float = 1.0, level_blur: Callable[[], float] | None = None,
+    cladding_mm: float | None = None,
 ) -> LipEdge:
     """The lip straight above the hub. blur_px is the rim edge's blur; level_blur, if given,
     measures the blur across level edges, which a clipped lip is fitted with (asked for only
-    then: it costs a few ms)."""
+    then: it costs a few ms). cladding_mm: the recipe's arch structure (the band's width, 0 for
+    none; None where the recipe does not say), which the chosen edge must fit (_fit_cladding)."""
     lip_y = plane_y_mm + camera.outboard_sign * lip_offset_mm
     x_hub = float(hub_world[0])
     # Start above the tyre: it stands on the floor, so its top is about twice the hub height
@@ -172,6 +191,16 @@ def find_lip(
             first_rejection = first_rejection or exc
     else:
         raise first_rejection
+    if cladding_mm:
+        def lip_at(z_edge: float) -> LipEdge:
+            return _lip_from(grey, camera, x_hub, lip_y, zs, central, z_edge, blur_mm, sigma_mm, mm_per_px, blur_px,
+                             level_blur, black)
+
+        def guided(top: LipEdge, width_mm: float, tol_mm: float) -> LipEdge | None:
+            return _guided_lower_edge(grey, camera, top, lip_y, width_mm, tol_mm, blur_mm)
+
+        lip = _fit_cladding(lip, cladding_mm, nominal_mm, zs, central, d_central, blur_mm, sigma_mm, lip_at, guided,
+                            above_mm=tyre_top + TYRE_TOP_MARGIN_MM)
     # far from the nominal, beyond any build scatter, the lip is a wrong spring or a wrong edge:
     # a cladding's top, where its lower edge, the arch, is lost in a haze (+35 mm on an SUV). A
     # sharp rise near the nominal, too faint to be chosen, says which it may be: a person should look
@@ -183,6 +212,185 @@ def find_lip(
             raise Rejected("lip_ambiguous", f"lip found {off_nominal:+.0f} mm from the recipe's nominal, with a faint "
                                             f"sharp step {near[0] - nominal_mm:+.0f} mm from it")
     return lip
+
+
+def _fit_cladding(lip: LipEdge, cladding_mm: float, nominal_mm: float, zs, central, d_central, blur_mm, sigma_mm,
+                  lip_at: Callable[[float], LipEdge], guided: Callable[[LipEdge, float, float], LipEdge | None],
+                  above_mm: float) -> LipEdge:
+    """The lip held to the recipe's structure well -> band -> panel: the arch is the band's lower
+    edge, and its top lies cladding_mm above it.
+
+    Under a haze and dim light a black band's lower edge fades into the dark well while its top
+    (light paint on black) stays bright: that top passes every test of a lip on its own, 20-80 mm
+    too high (+51 mm reported ok on another renderer's frames). So:
+    - a sharp step cladding_mm above the edge found (the band's top, paint lighter or darker than
+      the band) makes it the lower edge: it stands;
+    - else, nearer the nominal as the arch than as a band's top (h - nominal < cladding_mm / 2), it
+      stands too (a panel of the band's tone hides the top), unless a second edge that can be
+      followed lies cladding_mm below it: two edges fit, lip_ambiguous;
+    - else it is taken for the band's top, and the arch is looked for cladding_mm below it (above
+      the tyre): a clear edge there is measured as the lip; a faint one is found on the mean of
+      all the top's lines shifted down (guided); none seen: lip_not_found, never the top.
+    """
+    tol = max(CLADDING_TOLERANCE_MM, CLADDING_TOLERANCE_SHARE * cladding_mm)
+    h = lip.height_mm
+    top = _sharp_steps(zs, central, d_central, h + cladding_mm - tol, h + cladding_mm + tol, blur_mm, sigma_mm,
+                       rising=None)
+    if top.size:
+        return lip
+    # (not on the tyre: its top's outline is a smooth curve too)
+    lower = _sharp_steps(zs, central, d_central, max(h - cladding_mm - tol, above_mm), h - cladding_mm + tol, blur_mm,
+                         sigma_mm, rising=True)
+    arch = None
+    for z in lower[:MAX_LIP_CANDIDATES]:
+        try:
+            arch = lip_at(float(z))
+        except Rejected:
+            continue
+        if abs(h - arch.height_mm - cladding_mm) <= tol:
+            break
+        arch = None
+    if h - nominal_mm < 0.5 * cladding_mm:
+        if arch is not None:
+            raise Rejected("lip_ambiguous", f"two edges {h - arch.height_mm:.0f} mm apart fit the recipe's "
+                                            f"{cladding_mm:.0f} mm cladding, and its top is not seen")
+        return lip
+    if arch is not None:
+        return arch
+    if h - cladding_mm - tol >= above_mm:
+        faint = guided(lip, cladding_mm, tol)
+        if faint is not None:
+            return faint
+    raise Rejected("lip_not_found", f"the edge found {h - nominal_mm:+.0f} mm from the nominal shows no band top "
+                                    f"{cladding_mm:.0f} mm above it and no arch below it: it may be the cladding's top")
+
+
+def _guided_lower_edge(grey, camera, top: LipEdge, lip_y: float, cladding_mm: float, tol: float, blur_mm: float
+                       ) -> LipEdge | None:
+    """The band's lower edge `cladding_mm` below its top, found on the mean of the top's lines
+    shifted down by about that much: a step too faint for one line (1-3 grey levels under a dim
+    haze) is clear on the mean of ~150. Either way up (the well darker or lighter than the band).
+    Its place's standard error comes from the lines themselves (a bootstrap over them). None where
+    no step stands out of the lines' noise (GUIDED_EVIDENCE) or it is fainter than GUIDED_MIN_STEP_DN."""
+    points = top.edge_points_world
+    if len(points) < 20:
+        return None
+    # a band of constant width is the arch offset along its normal: beside the apex, where the
+    # curve slopes, its edges lie further apart up a vertical line, by sqrt(1 + slope^2)
+    x_hub = float(top.point_world[0])
+    dx = points[:, 0] - x_hub
+    coef = np.polynomial.polynomial.polyfit(dx, points[:, 2], CURVE_DEGREE)
+    xs = np.linspace(dx.min(), dx.max(), GUIDED_LINES)
+    z_top = _curve(coef, xs)
+    stretch = np.hypot(1.0, np.polynomial.polynomial.polyval(xs, np.polynomial.polynomial.polyder(coef)))
+    reach = 4.0 * blur_mm
+    offsets = np.arange(-cladding_mm - tol - reach, -cladding_mm + tol + reach, STEP_MM)
+    profiles, _ = _sample_lines(grey, camera, xs + x_hub, lip_y, z_top[:, None] + offsets[None, :] * stretch[:, None])
+    seen = np.isfinite(profiles).all(axis=1)
+    if seen.sum() < 20:
+        return None
+    profiles = profiles[seen]
+    hub_stretch = float(np.hypot(1.0, coef[1]))
+    blurs = blur_mm * np.array([1.0, 1.5, 2.2])
+    starts = np.arange(-cladding_mm - tol, -cladding_mm + tol, 0.05)
+    fit = _step_fit(offsets, profiles.mean(axis=0), starts, blurs)
+    if fit is None:
+        return None
+    position, well, step, evidence = fit
+    if abs(step) < GUIDED_MIN_STEP_DN or evidence < GUIDED_EVIDENCE:
+        return None
+    rng = np.random.default_rng(0)  # fixed: the same frame gives the same height
+    near = starts[np.abs(starts - position) <= 3.0]
+    resampled = [_step_fit(offsets, profiles[rng.integers(0, len(profiles), len(profiles))].mean(axis=0), near, blurs)
+                 for _ in range(GUIDED_BOOTSTRAP)]
+    spread = np.array([f[0] for f in resampled if f is not None])
+    if len(spread) < GUIDED_BOOTSTRAP // 2:
+        return None
+    position_se = float(np.std(spread, ddof=1)) * hub_stretch
+    if position_se > GUIDED_MAX_SE_MM:
+        return None
+    lower_points = np.stack([xs + x_hub, np.full(len(xs), lip_y), z_top + position * stretch], axis=1)
+    height = top.height_mm + position * hub_stretch
+    return dataclasses.replace(
+        top, height_mm=height, point_world=np.array([top.point_world[0], lip_y, height]),
+        contrast=abs(step), dark_level=min(well, well + step), bright_level=max(well, well + step),
+        edge_points_world=lower_points,
+        height_se_mm=float(np.sqrt(top.height_se_mm**2 + position_se**2 + GUIDED_MODEL_U_MM**2)), clipped=False)
+
+
+def _step_fit(z, y, starts, blurs):
+    """The best blurred step on a sloping background, y = a + c z + A Phi((z - s) / blur), over
+    starts and blurs by least squares: (s, a, A, evidence), the evidence being the residual drop
+    from the background alone in noise variances (a ramp of the well's shading is no step), or None."""
+    grid_s, grid_b = np.meshgrid(starts, blurs, indexing="ij")
+    zc = z - z.mean()
+    steps = ndtr((z[None, :] - grid_s.reshape(-1, 1)) / grid_b.reshape(-1, 1))  # (C, N)
+    X = np.stack([np.ones_like(steps), np.broadcast_to(zc, steps.shape), steps], axis=2)
+    beta, rss = _least_squares(X, y[:, None])
+    best = int(np.argmin(rss[:, 0]))
+    background = np.polynomial.polynomial.polyfit(zc, y, 1)
+    rss_background = float(((y - np.polynomial.polynomial.polyval(zc, background)) ** 2).sum())
+    rss_step = float(rss[best, 0])
+    if not np.isfinite(rss_step):
+        return None
+    evidence = (rss_background - rss_step) / max(rss_step / (len(z) - 5), 1e-6)
+    return float(grid_s.reshape(-1)[best]), float(beta[best, 0, 0]), float(beta[best, 2, 0]), evidence
+
+
+def band_width(grey: np.ndarray, camera: Camera, x_hub: float, lip_y: float, lip_height_mm: float,
+               blur_mm: float) -> float | None:
+    """The width of a cladding band above a lip found at lip_height_mm (a master car's frame, where
+    the lip is known to be the arch): the lowest sharp step 12-200 mm above it whose sides differ
+    in tone by BAND_MIN_RATIO or more (above the frame's black). None: no band seen (the panel
+    meets the well, or a band of the panel's tone)."""
+    xs = x_hub + SELECTION_SPACING_MM * np.arange(-SELECTION_HALF_LINES, SELECTION_HALF_LINES + 1)
+    zs = np.arange(lip_height_mm + 2.0, lip_height_mm + MAX_BAND_MM + 25.0, STEP_MM)
+    profiles, pixels = _sample_lines(grey, camera, xs, lip_y, np.broadcast_to(zs, (len(xs), len(zs))))
+    inside = np.isfinite(profiles).all(axis=0)
+    if not inside.all():
+        zs, profiles = zs[inside], profiles[:, inside]
+    if len(zs) < 2 * BAND_TONE_MM / STEP_MM:
+        return None
+    central = profiles.mean(axis=0)
+    u, v = pixels[0][SELECTION_HALF_LINES][inside], pixels[1][SELECTION_HALF_LINES][inside]
+    sigma_mm = 0.9 * float(np.median(STEP_MM / np.hypot(np.diff(u), np.diff(v))))
+    d = derivative(central[None, :], STEP_MM, sigma_mm)[0]
+    black = black_level(grey)
+    steps = np.sort(_sharp_steps(zs, central, d, lip_height_mm + MIN_BAND_MM, lip_height_mm + MAX_BAND_MM,
+                                 blur_mm, sigma_mm, rising=None))
+    for z in steps:
+        band = central[(zs > lip_height_mm + 3.0) & (zs < z - 3.0)]
+        panel = central[(zs > z + 3.0) & (zs < z + BAND_TONE_MM)]
+        if band.size == 0 or panel.size == 0:
+            continue
+        tones = sorted([float(np.median(band)), float(np.median(panel))])
+        if _ratio_above_black(tones[0], tones[1], black) >= BAND_MIN_RATIO:
+            return float(z - lip_height_mm)
+    return None
+
+
+def _sharp_steps(zs, profile, d, lo, hi, blur_mm, sigma_mm, rising: bool | None) -> np.ndarray:
+    """Heights in [lo, hi] of steps of at least SHARP_RISE_DN as sharp as the optics blur an edge,
+    strongest first; rising True: dark below, False: bright below, None: either."""
+    sel = np.flatnonzero((zs >= lo) & (zs <= hi))
+    below_lo, below_hi = int(LEVEL_BELOW_MM[1] / STEP_MM), int(LEVEL_BELOW_MM[0] / STEP_MM)
+    above_lo, above_hi = int(LEVEL_ABOVE_MM[0] / STEP_MM), int(LEVEL_ABOVE_MM[1] / STEP_MM)
+    sel = sel[(sel >= below_lo) & (sel + above_hi < len(zs)) & (sel > 0) & (sel < len(zs) - 1)]
+    if sel.size == 0:
+        return np.empty(0)
+    found = []
+    for sign in ((1.0,) if rising else (-1.0,) if rising is False else (1.0, -1.0)):
+        g = sign * d
+        peaks = sel[(g[sel] >= g[sel - 1]) & (g[sel] > g[sel + 1]) & (g[sel] > 0)]
+        if peaks.size == 0:
+            continue
+        dark = np.array([profile[i - below_lo:i - below_hi].mean() for i in peaks])
+        bright = np.array([profile[i + above_lo:i + above_hi].mean() for i in peaks])
+        step = sign * (bright - dark)
+        steepest_possible = step / (np.sqrt(blur_mm**2 + sigma_mm**2) * np.sqrt(2.0 * np.pi))
+        sharp = (step >= SHARP_RISE_DN) & (g[peaks] >= FAINT_STEP_SHARPNESS * steepest_possible)
+        found += [(float(g[i]), float(zs[i])) for i in peaks[sharp]]
+    return np.array([z for _, z in sorted(found, reverse=True)])
 
 
 def _lip_from(grey, camera, x_hub, lip_y, zs, central, z_edge, blur_mm, sigma_mm, mm_per_px, blur_px, level_blur,

@@ -16,14 +16,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from workers.vision.config import VehicleModel
+from workers.vision.config import ArchStructure, VehicleModel
 from workers.vision.geometry import Camera, ModelCorrection
-from workers.vision.pipeline import Settings, measure_frame, prepare_camera
+from workers.vision.lip import band_width
+from workers.vision.pipeline import Settings, measure_frame, prepare_camera, to_grey
 from workers.vision.result import Measurement
 from workers.vision.uncertainty import RANDOM_COMPONENTS, measurement_transfer_u_mm
 
 FAR_FROM_NOMINAL_MM = 60.0  # a reference height further from the recipe's nominal is a typo, not a car
 MIN_FRAMES_FOR_SCATTER = 3  # fewer frames say nothing of their own scatter
+MAX_OFFSET_MM = 10.0  # a station off by more than this is broken, not calibrated: the frame found another edge
 
 
 class MasterError(ValueError):
@@ -40,13 +42,17 @@ class MasterCalibration:
     reference_u_mm: float
     transfer_u_mm: float
     reasons: list[str | None]  # per frame: the rejection reason, None where measured
+    band_widths_mm: list[float | None] = dataclasses.field(default_factory=list)  # per measured frame, None: no band
+    structure: ArchStructure | None = None  # learned from the frames (learned_structure), None: they disagree
 
     def to_json(self) -> dict:
         return {"b": round(self.correction.b, 4), "u_mm": round(self.correction.u_mm, 4),
                 "frames_used": self.frames_used, "frames_total": self.frames_total,
                 "offsets_mm": [None if v is None else round(v, 4) for v in self.offsets_mm],
                 "repeatability_mm": round(self.repeatability_mm, 4), "reference_u_mm": self.reference_u_mm,
-                "transfer_u_mm": round(self.transfer_u_mm, 4), "reasons": self.reasons}
+                "transfer_u_mm": round(self.transfer_u_mm, 4), "reasons": self.reasons,
+                "band_widths_mm": [None if w is None else round(w, 2) for w in self.band_widths_mm],
+                "arch_structure": None if self.structure is None else self.structure.to_dict()}
 
 
 def reference_heights(reference_mm: list[float], frames: int, nominal_mm: float) -> list[float]:
@@ -84,7 +90,40 @@ def calibrate_master(frames: list[np.ndarray], camera: Camera, model: VehicleMod
     bare = without_correction(camera, model.code)
     prepared = prepare_camera(bare)
     measurements = [measure_frame(frame, prepared, model, position, settings) for frame in frames]
-    return _master_calibration(measurements, references, bare, model, nominal, reference_u_mm)
+    calibration = _master_calibration(measurements, references, bare, model, nominal, reference_u_mm)
+    widths = [_band_width(frame, bare, model, m) for frame, m, d in zip(frames, measurements, calibration.offsets_mm)
+              if d is not None]
+    return dataclasses.replace(calibration, band_widths_mm=widths, structure=learned_structure(widths, model))
+
+
+BAND_AGREEMENT_MM = 3.0  # the master frames' band widths agree within this, or nothing is learned
+
+
+def _band_width(frame: np.ndarray, camera: Camera, model: VehicleModel, m: Measurement) -> float | None:
+    lip_y = m.quality["wheel_plane_y_mm"] + camera.outboard_sign * model.lip_offset_mm
+    blur_mm = m.quality["rim_edge_sigma_px"] * _mm_per_px(camera, np.array(m.hub_center_mm), lip_y, m.arch_height_raw_mm)
+    return band_width(to_grey(frame), camera, m.hub_center_mm[0], lip_y, m.arch_height_raw_mm, blur_mm)
+
+
+def _mm_per_px(camera: Camera, hub: np.ndarray, lip_y: float, height_mm: float) -> float:
+    u, v = camera.project_xz(np.array([hub[0], hub[0]]), np.array([height_mm, height_mm + 10.0]), lip_y)
+    return 10.0 / float(np.hypot(u[1] - u[0], v[1] - v[0]))
+
+
+def learned_structure(widths: list[float | None], model: VehicleModel) -> ArchStructure | None:
+    """The arch structure the master car's frames show: a band where every frame sees one and
+    their widths agree, none where no frame sees one; None where they disagree (the recipe keeps
+    its own). A new revision of the recipe's structure."""
+    if not widths:
+        return None
+    version = (model.arch_structure.version + 1) if model.arch_structure is not None else 1
+    seen = [w for w in widths if w is not None]
+    if not seen:
+        return ArchStructure(cladding_mm=0.0, version=version, source=f"master car, {len(widths)} frames: no band")
+    if len(seen) < len(widths) or max(seen) - min(seen) > BAND_AGREEMENT_MM:
+        return None
+    return ArchStructure(cladding_mm=round(float(np.median(seen)), 1), version=version,
+                         source=f"master car, {len(widths)} frames")
 
 
 def _master_calibration(measurements: list[Measurement], references: list[float], camera: Camera,
@@ -92,9 +131,13 @@ def _master_calibration(measurements: list[Measurement], references: list[float]
     """The offset b and its u from the master car's measured frames (made by `camera`, which has
     no offset for this model) and one checked reference height per frame."""
     offsets = [ref - m.arch_height_mm if m.ok else None for m, ref in zip(measurements, references)]
+    # a frame this far from its reference measured another edge (a cladding's top), not the arch
+    # a little off: it must not become the model's offset
+    far = [d is not None and abs(d) > MAX_OFFSET_MM for d in offsets]
+    offsets = [None if f else d for d, f in zip(offsets, far)]
     good = [(d, m) for d, m in zip(offsets, measurements) if d is not None]
     if not good:
-        reasons = sorted({m.reason for m in measurements})
+        reasons = sorted({"far_from_reference" if f else m.reason for m, f in zip(measurements, far)})
         raise MasterError("no image of the master car could be measured: " + ", ".join(reasons))
     values = np.array([d for d, _ in good])
     n = len(values)
@@ -110,7 +153,7 @@ def _master_calibration(measurements: list[Measurement], references: list[float]
     return MasterCalibration(
         correction=ModelCorrection(b=float(values.mean()), u_mm=u), frames_used=n, frames_total=len(measurements),
         offsets_mm=offsets, repeatability_mm=repeatability, reference_u_mm=reference_u_mm, transfer_u_mm=transfer,
-        reasons=[None if m.ok else m.reason for m in measurements],
+        reasons=["far_from_reference" if f else None if m.ok else m.reason for m, f in zip(measurements, far)],
     )
 
 

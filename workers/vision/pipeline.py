@@ -119,8 +119,10 @@ def measure_frame(
         nominal = model.nominal_mm.get(position)
         if nominal is None:
             raise Rejected("lip_not_found", f"recipe {model.code} has no nominal height for {position}")
+        structure = model.arch_structure
         lip = find_lip(grey, camera, hub, rim.plane_y_mm, rim_radius, model.lip_offset_mm, nominal, rim.edge_width_px,
-                       functools.partial(level_edge_blur, grey, camera, rim))
+                       functools.partial(level_edge_blur, grey, camera, rim),
+                       cladding_mm=None if structure is None else structure.cladding_mm)
         lap("lip")
         plausible = model.process_tolerance(position) + PLAUSIBLE_MARGIN_MM
         if abs(lip.height_mm - nominal) > plausible:
