@@ -8,7 +8,8 @@ gauge's measurement requirement), K2142 unit; then per value K0001 value, K0002 
 K0009 text, K0010 machine = station, K0014 part ident = VIN. Every value field carries the
 characteristic index (/1). AQDEF has no value field for a measurement's own uncertainty, so K0009
 (free text) carries it and the decision in a fixed form: `U=0.052 mm k=2; NotDecidable
-straddles_limit` (`U=none` when the height has none).
+straddles_limit` (`U=none` when the height has none; the reason may also be a cross-check's,
+`left_right_implausible` or `unlike_previous_cars`).
 """
 
 from __future__ import annotations

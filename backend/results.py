@@ -7,9 +7,12 @@ from __future__ import annotations
 
 from datetime import datetime
 
+from sqlalchemy import select
+from sqlalchemy.orm import Session
+
 from backend.models import Event, Inspection, WheelResult
 from workers.vision.config import DEFAULT_PROCESS_TOLERANCE_MM, VehicleModel
-from workers.vision.conformance import car_verdict, decide_difference
+from workers.vision.conformance import NOT_DECIDABLE, car_verdict, cross_checks, decide_difference
 
 AXLES = {"front": ("FL", "FR"), "rear": ("RL", "RR")}
 
@@ -18,6 +21,28 @@ def process_tolerance(stored_mm: float | None, requirement_mm: float) -> float:
     """The process tolerance a stored wheel is judged against: its own, or for a row written
     without one (bulk loads) the default of a recipe without one."""
     return stored_mm if stored_mm is not None else max(DEFAULT_PROCESS_TOLERANCE_MM, requirement_mm)
+
+
+CROSS_CHECK_HISTORY = 30  # the station's previous cars of a model a wheel is compared with
+
+
+def apply_cross_checks(db: Session, insp: Inspection, rows: list[WheelResult]) -> None:
+    """Make NotDecidable the wheels whose heights are not physical across the car or against the
+    station's previous cars of the model (workers.vision.conformance.cross_checks); heights stay."""
+    previous: dict[str, list[float]] = {}
+    for row in rows:
+        if row.arch_height_mm is None:
+            continue
+        previous[row.position] = list(db.scalars(
+            select(WheelResult.arch_height_mm).join(Inspection, Inspection.id == WheelResult.inspection_id)
+            .where(Inspection.station_id == insp.station_id, Inspection.id != insp.id,
+                   WheelResult.model_code == insp.model_code, WheelResult.position == row.position,
+                   WheelResult.arch_height_mm.is_not(None))
+            .order_by(WheelResult.measured_at.desc()).limit(CROSS_CHECK_HISTORY)))
+    doubtful = cross_checks({r.position: r.arch_height_mm for r in rows}, previous)
+    for row in rows:
+        if row.position in doubtful and row.verdict is not None:
+            row.verdict, row.verdict_reason = NOT_DECIDABLE, doubtful[row.position]
 
 
 def left_right_decisions(model: VehicleModel, wheels: dict[str, tuple[float | None, float | None]]) -> dict:

@@ -19,7 +19,7 @@ from sqlalchemy import select
 from backend.db import utcnow
 from backend.migrate import downgrade, upgrade
 from backend.models import Inspection, VehicleModelVersion
-from backend.results import inspection_outcome
+from backend.results import apply_cross_checks, inspection_outcome
 from backend.spc import capability, estimate_imr
 from bench.stack import create_database, drop_database
 from tests.service_support import bearer
@@ -45,19 +45,23 @@ def measurement(height: float | None, u: float | None) -> Measurement:
                        rim_radius_px=300.0, arch_point_px=(1000.0, 90.0))
 
 
-def store_car(sessions, wheels: dict[str, tuple[float | None, float | None]], vin: str | None = None) -> str:
-    """A car measured as the worker stores it (its row builder and the car's outcome), without images."""
+def store_car(sessions, wheels: dict[str, tuple[float | None, float | None]], vin: str | None = None,
+              station_id: str = "METRO-1", cross_check: bool = False) -> str:
+    """A car measured as the worker stores it (its row builder and the car's outcome, with the
+    cross-checks where asked), without images."""
     with sessions() as db:
         recipe_id = db.scalars(select(VehicleModelVersion.id).order_by(VehicleModelVersion.id)).first()
         calibration_id = db.execute(sa.text("SELECT min(id) FROM calibrations")).scalar()
         insp = Inspection(id=str(uuid.uuid4()), vin=vin or f"METRO{uuid.uuid4().hex[:12]}", model_code=MODEL,
-                          recipe_id=recipe_id, station_id="METRO-1", captured_at=utcnow(), status="done",
+                          recipe_id=recipe_id, station_id=station_id, captured_at=utcnow(), status="done",
                           request_sha256="0" * 64, submitted_by="test:metrology")
         db.add(insp)
         db.flush()
         rows = [_wheel_row(insp, RECIPE, pos, measurement(h, u), [], calibration_id, 1.0)
                 for pos, (h, u) in wheels.items()]
         db.add_all(rows)
+        if cross_check:
+            apply_cross_checks(db, insp, rows)
         insp.verdict, insp.summary = inspection_outcome(RECIPE, rows)
         db.commit()
         return insp.id
@@ -144,6 +148,33 @@ def stored_cars(service_app, client):
         store_car(sessions, {"FL": (float(h), 0.2), "FR": (800.0, 0.2), "RL": (800.0, 0.2), "RR": (800.0, 0.2)},
                   vin=f"METROCAP{i % 15:04d}")
     return {"cars": cars, "fl": np.concatenate([[801.0, 809.8, 811.0], heights])}
+
+
+def test_cross_checks_make_unphysical_wheels_not_decidable_and_leave_their_heights(client, tokens, service_app):
+    sessions = service_app.state.sessions
+    mes = bearer(tokens["mes"])
+
+    def wheel(car_id: str, position: str) -> dict:
+        doc = client.get(f"/api/v1/inspections/{car_id}", headers=mes).json()
+        return next(w for w in doc["wheels"] if w["position"] == position)
+
+    # this station's line runs low at FL: 792 mm +- 0.5 (inside the specification, 790..810)
+    rng = np.random.default_rng(23)
+    for h in 792.0 + rng.normal(0.0, 0.5, 12):
+        store_car(sessions, {"FL": (float(h), 0.2), "FR": (792.0, 0.2), "RL": (800.0, 0.2), "RR": (800.0, 0.2)},
+                  station_id="CROSS-1", cross_check=True)
+    # 808.5 would be OK by the specification, but is 16 mm from every car before it: not decided
+    odd = store_car(sessions, {"FL": (808.5, 0.2), "FR": (806.0, 0.2), "RL": (800.0, 0.2), "RR": (800.0, 0.2)},
+                    station_id="CROSS-1", cross_check=True)
+    fl = wheel(odd, "FL")
+    assert fl["verdict"] == "NotDecidable" and fl["verdict_reason"] == "unlike_previous_cars"
+    assert fl["arch_height_mm"] == 808.5  # never changed
+    assert wheel(odd, "RL")["verdict"] == "OK"
+    # an axle 26 mm apart: neither wheel is decided, the NOK one included
+    apart = store_car(sessions, {"FL": (792.0, 0.2), "FR": (766.0, 0.2), "RL": (800.0, 0.2), "RR": (800.0, 0.2)},
+                      station_id="CROSS-1", cross_check=True)
+    assert [wheel(apart, p)["verdict_reason"] for p in ("FL", "FR")] == ["left_right_implausible"] * 2
+    assert client.get(f"/api/v1/inspections/{apart}", headers=mes).json()["verdict"] == "NotDecidable"
 
 
 def test_stored_wheels_carry_u_budget_specification_and_reason(client, tokens, stored_cars):

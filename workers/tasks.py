@@ -18,7 +18,7 @@ from sqlalchemy.orm import selectinload
 from backend.db import make_engine, make_sessionmaker, utcnow
 from backend.inspections import requeue_stale
 from backend.models import Calibration, Event, Frame, Inspection, WheelResult
-from backend.results import inspection_json, inspection_outcome
+from backend.results import apply_cross_checks, inspection_json, inspection_outcome
 from backend.settings import get_settings
 from backend.storage import FrameStore
 from backend.webhooks import attempt_delivery, overdue_deliveries, queue_deliveries
@@ -154,6 +154,7 @@ def process_inspection(inspection_id: str, store: FrameStore) -> list[int]:
             rows.append(row)
             for i, m in enumerate(per_frame):
                 db.get(Frame, frame_ids[(pos, i)]).result = frame_record(m)
+        apply_cross_checks(db, insp, rows)
         insp.status = "done"
         insp.verdict, insp.summary = inspection_outcome(model, rows)
         db.flush()

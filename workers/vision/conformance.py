@@ -13,6 +13,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
+
 OK, NOK, NOT_DECIDABLE, INCOMPLETE = "OK", "NOK", "NotDecidable", "INCOMPLETE"
 WHEEL_VERDICTS = (OK, NOK, NOT_DECIDABLE)
 CAR_VERDICTS = (OK, NOK, NOT_DECIDABLE, INCOMPLETE)
@@ -21,7 +23,8 @@ CAR_VERDICTS = (OK, NOK, NOT_DECIDABLE, INCOMPLETE)
 @dataclass(frozen=True)
 class Decision:
     verdict: str  # OK | NOK | NotDecidable
-    # why NotDecidable: no_uncertainty | uncertainty_exceeds_requirement | straddles_limit
+    # why NotDecidable: no_uncertainty | uncertainty_exceeds_requirement | straddles_limit, or a
+    # cross-check across the car (cross_checks): left_right_implausible | unlike_previous_cars
     reason: str | None = None
 
 
@@ -66,3 +69,35 @@ def car_verdict(verdicts: list[str | None]) -> str:
     if NOT_DECIDABLE in verdicts:
         return NOT_DECIDABLE
     return OK
+
+
+# Cross-checks across the car (issue 23). A wrong edge is one wheel's mistake, and it is large (a
+# cladding's top lies 20-80 mm above the arch); the car and the line around it are physical:
+# - one axle's two wheels stand on one level floor, on springs built alike: beyond this
+#   |left - right| one of them is not the arch (or a spring is broken: a person should look either way);
+CROSS_AXLE_MM = 25.0
+# - the station's previous cars of the model at this wheel: a height this many robust SDs (and at
+#   least CROSS_HISTORY_MIN_MM) from their median is unlike the line's process.
+CROSS_HISTORY_SDS, CROSS_HISTORY_MIN_MM, CROSS_HISTORY_MIN_CARS = 6.0, 15.0, 10
+AXLE_PAIRS = (("FL", "FR"), ("RL", "RR"))
+
+
+def cross_checks(heights: dict[str, float | None], previous: dict[str, list[float]]) -> dict[str, str]:
+    """The wheels whose decision a cross-check makes NotDecidable, with the reason: position ->
+    left_right_implausible | unlike_previous_cars. heights: this car's measured heights (None:
+    rejected); previous: per position, the heights of the station's earlier cars of the model.
+    Nothing here changes a height: a doubtful one is shown as measured, and not decided."""
+    doubtful: dict[str, str] = {}
+    for left, right in AXLE_PAIRS:
+        h_left, h_right = heights.get(left), heights.get(right)
+        if h_left is not None and h_right is not None and abs(h_left - h_right) > CROSS_AXLE_MM:
+            doubtful[left] = doubtful[right] = "left_right_implausible"
+    for position, height in heights.items():
+        earlier = previous.get(position, [])
+        if height is None or position in doubtful or len(earlier) < CROSS_HISTORY_MIN_CARS:
+            continue
+        median = float(np.median(earlier))
+        robust_sd = 1.4826 * float(np.median(np.abs(np.asarray(earlier) - median)))
+        if abs(height - median) > max(CROSS_HISTORY_SDS * robust_sd, CROSS_HISTORY_MIN_MM):
+            doubtful[position] = "unlike_previous_cars"
+    return doubtful
