@@ -21,6 +21,7 @@ from workers.vision.methods import measure_wheel_with, measure_with, prepare
 
 POSITIONS_PER_MODEL = 4  # both sides, both axles
 RENDER_WORKERS = os.cpu_count() or 1  # rendering is not what is measured: use every core
+MEASURE_WORKERS = os.cpu_count() or 1  # nor is a bench's wall time: frames measured side by side
 
 
 @dataclass
@@ -33,12 +34,16 @@ class FrameOutcome:
     reason: str | None
     localiser: str | None = None  # which hub localiser answered
     uncertainty_mm: float | None = None  # the stated U (k = 2)
+    image: str = ""  # the frame's path in its truth file
+    requirement_mm: float = 1.0  # the recipe's measurement requirement (tolerance_mm)
 
 
 def error_stats(outcomes: list[FrameOutcome]) -> dict:
     errors = np.array([o.measured_mm - o.true_mm for o in outcomes if o.measured_mm is not None])
     n = len(outcomes)
-    stats = {"n": n, "rejected": n - len(errors)}
+    # a gross error: a height reported ok that misses the truth by more than the measurement requirement
+    gross = [o for o in outcomes if o.measured_mm is not None and abs(o.measured_mm - o.true_mm) > o.requirement_mm]
+    stats = {"n": n, "rejected": n - len(errors), "gross_errors": len(gross)}
     if len(errors):
         stats.update(
             mae_mm=float(np.mean(np.abs(errors))),
@@ -59,11 +64,13 @@ def error_stats(outcomes: list[FrameOutcome]) -> dict:
 
 
 def measure_truth_file(truth_path: Path, method: str, progress: bool = False, desc: str = "measuring",
-                       localiser=None, draws: int = 0, seed: int = 0) -> list[FrameOutcome]:
+                       localiser=None, draws: int = 0, seed: int = 0,
+                       share: tuple[int, int] = (0, 1)) -> list[FrameOutcome]:
     """Measure every frame listed in a ground-truth file with one method (and hub localiser);
-    draws > 0: each frame `draws` times with its files off by their stated uncertainties."""
+    draws > 0: each frame `draws` times with its files off by their stated uncertainties.
+    share (k, n): only every n-th frame from the k-th (one worker's part)."""
     folder = truth_path.parent
-    lines = read_truth(truth_path)
+    lines = read_truth(truth_path)[share[0]::share[1]]
     stations, models, prepared = {}, {}, {}
     outcomes = []
     for line in tqdm(lines, desc=desc, disable=not progress, unit="frame"):
@@ -82,22 +89,49 @@ def measure_truth_file(truth_path: Path, method: str, progress: bool = False, de
         image = read_image(folder / line["image"])
         if not draws:
             result = measure_with(method, image, prepared[key], model, line["camera"], localiser)
-            outcomes.append(_outcome(line["model"], line["camera"], float(line["arch_height_mm"]), result))
+            outcomes.append(_outcome(line["model"], line["camera"], float(line["arch_height_mm"]), result,
+                                     line["image"], model.tolerance_mm))
         for k in range(draws):
             rng = np.random.default_rng([seed, zlib.crc32(line["image"].encode()), k])
             wrong = perturbed_station(stations[station_file], line["camera"], rng).cameras[line["camera"]]
             result = measure_with(method, image, prepare(wrong, method), perturbed_model(model, rng), line["camera"],
                                   localiser)
-            outcomes.append(_outcome(line["model"], line["camera"], float(line["arch_height_mm"]), result))
+            outcomes.append(_outcome(line["model"], line["camera"], float(line["arch_height_mm"]), result,
+                                     line["image"], model.tolerance_mm))
     return outcomes
 
 
-def _outcome(model: str, camera: str, true_mm: float, result) -> FrameOutcome:
+def _measure_share(job: tuple) -> list[FrameOutcome]:
+    """One worker's share of a truth file's frames (every n-th), with its own hub localiser."""
+    from workers.localisers import make_localiser
+
+    truth, method, localiser, share, shares = job
+    return measure_truth_file(truth, method, localiser=make_localiser(localiser), share=(share, shares))
+
+
+def _measure_in_parallel(truth: Path, method: str, localiser: str, progress: bool, desc: str) -> list[FrameOutcome]:
+    """measure_truth_file on MEASURE_WORKERS forked processes, each single-threaded (as a station's
+    worker is), outcomes in the file's order: a 2000-frame bench in half the time on two cores."""
+    import multiprocessing as mp
+
+    shares = MEASURE_WORKERS
+    with mp.get_context("fork").Pool(shares) as pool:
+        parts = list(tqdm(pool.imap(_measure_share, [(truth, method, localiser, k, shares) for k in range(shares)]),
+                          total=shares, desc=desc, disable=not progress, unit="share"))
+    outcomes = [None] * sum(len(p) for p in parts)
+    for k, part in enumerate(parts):
+        outcomes[k::shares] = part
+    return outcomes
+
+
+def _outcome(model: str, camera: str, true_mm: float, result, image: str = "", requirement_mm: float = 1.0
+             ) -> FrameOutcome:
     return FrameOutcome(model=model, camera=camera, true_mm=true_mm,
                         measured_mm=result.arch_height_mm if result.ok else None,
                         raw_mm=result.arch_height_raw_mm if result.ok else None,
                         reason=result.reason, localiser=result.localiser,
-                        uncertainty_mm=result.uncertainty_mm if result.ok else None)
+                        uncertainty_mm=result.uncertainty_mm if result.ok else None,
+                        image=image, requirement_mm=requirement_mm)
 
 
 def measure_bursts(truth_path: Path, method: str, burst: int, progress: bool = False,
@@ -158,9 +192,12 @@ def evaluate_truth_file(truth: Path, method: str = "default", scenario: str | No
     them; draws > 0: each frame that many times with files off by their stated uncertainties."""
     from workers.localisers import make_localiser
 
+    desc = f"{scenario or truth.parent.name}/{method}"
     hub = make_localiser(localiser)
-    outcomes = measure_truth_file(truth, method, progress=progress, desc=f"{scenario or truth.parent.name}/{method}",
-                                  localiser=hub, draws=draws, seed=seed)
+    if draws or MEASURE_WORKERS < 2 or method == "paper":
+        outcomes = measure_truth_file(truth, method, progress=progress, desc=desc, localiser=hub, draws=draws, seed=seed)
+    else:
+        outcomes = _measure_in_parallel(truth, method, localiser, progress, desc)
     report = {"scenario": scenario or str(truth), "method": method, "localiser": localiser}
     report["hub_answered_by"] = dict(Counter(o.localiser or "none" for o in outcomes))
     if method == "paper":
@@ -173,6 +210,11 @@ def evaluate_truth_file(truth: Path, method: str = "default", scenario: str | No
         if o.reason:
             reasons[o.reason] = reasons.get(o.reason, 0) + 1
     report["rejections"] = reasons
+    # each one is a frame for the test suite (issue 23): where it is, and how far off
+    report["gross_errors"] = [{"image": o.image, "model": o.model, "camera": o.camera, "true_mm": o.true_mm,
+                               "measured_mm": o.measured_mm, "error_mm": o.measured_mm - o.true_mm}
+                              for o in outcomes if o.measured_mm is not None
+                              and abs(o.measured_mm - o.true_mm) > o.requirement_mm]
     return report
 
 
@@ -235,6 +277,11 @@ def format_table(report: dict) -> str:
             f"{s['sd_mm']:>10.4f}{s['bias_mm']:>+10.4f}"
             + (f"{s['coverage']:>8.1%}{s['median_u_mm']:>8.3f}" if "coverage" in s else "")
         )
+    overall = report["overall"]
+    rows.append(f"gross errors (|e| > the measurement requirement, reported ok): {overall['gross_errors']} of "
+                f"{overall['n'] - overall['rejected']} measured")
+    for g in report.get("gross_errors", [])[:20]:
+        rows.append(f"  {g['image']}: {g['error_mm']:+.2f} mm")
     if "inputs" in report:
         rows.append(f"inputs: {report['inputs']}")
     if report.get("rejections"):
