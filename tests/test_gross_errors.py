@@ -126,3 +126,14 @@ def test_a_wheel_unlike_the_previous_cars_of_its_model_is_not_decided():
     assert cross_checks(heights, {"FL": previous["FL"][:CROSS_HISTORY_MIN_CARS - 1]}) == {}
     # the heights themselves are never touched
     assert heights == {"FL": 793.0, "RL": 770.0}
+
+
+def test_without_the_structure_a_high_lip_with_an_edge_along_it_below_is_doubted():
+    """A recipe silent on cladding (every v1.1 file): FR_B's band top, 28 mm above the arch, was
+    reported ok. The faint arch runs along it below: two edges fit, a person should look."""
+    line = next(ln for ln in _frames() if ln["image"] == "FR_B_cladding_plain.png")
+    station = load_station(FRAMES / line["station"])
+    model = dataclasses.replace(load_vehicle_models(FRAMES / line["models"])[line["model"]], arch_structure=None)
+    prepared = prepare(station.cameras[line["camera"]], "default")
+    result = measure_with("default", read_image(FRAMES / line["image"]), prepared, model, line["camera"], None)
+    assert result.reason == "lip_ambiguous" and "a cladding's lower edge?" in result.detail

@@ -82,6 +82,7 @@ GUIDED_MODEL_U_MM = 0.12
 MIN_BAND_MM, MAX_BAND_MM, BAND_TONE_MM, BAND_MIN_RATIO = 12.0, 200.0, 20.0, 1.5
 FAR_FROM_NOMINAL_MM = 20.0  # a lip further from the nominal than any build scatter (a wrong spring, a wrong edge)
 NEAR_NOMINAL_MM, SHARP_RISE_DN = 15.0, 3.0  # is doubted where a sharp rise of this many grey levels lies this near it
+SUSPECT_HIGH_MM = 12.0  # a lip this far above the nominal, the recipe silent on cladding, is checked for a band's lower edge
 STRONG_STEP_SHARE = 0.5  # of the strongest step's slope: a step this steep may be the lip, the well lies below it
 MIN_LINE_SHARE = 0.4  # of the lines over the full span, the final curve must hold on this share
 MODEL_AGREEMENT_MM = 0.15  # step-model and derivative lip heights further apart: keep the derivative's
@@ -211,6 +212,17 @@ def find_lip(
         if near.size:
             raise Rejected("lip_ambiguous", f"lip found {off_nominal:+.0f} mm from the recipe's nominal, with a faint "
                                             f"sharp step {near[0] - nominal_mm:+.0f} mm from it")
+    # where the recipe does not say whether the arch has a band, a lip well above the nominal with
+    # a second edge running along it 12-200 mm lower (above the tyre), too faint to be chosen, may
+    # be a band's top: two edges fit, a person should look
+    lowest_band = min(MAX_BAND_MM, lip.height_mm - tyre_top - TYRE_TOP_MARGIN_MM)
+    if cladding_mm is None and off_nominal > SUSPECT_HIGH_MM and lowest_band > MIN_BAND_MM + 2.0:
+        half = 0.5 * (lowest_band - MIN_BAND_MM)
+        lower = _guided_lower_edge(grey, camera, lip, lip_y, MIN_BAND_MM + half, half, blur_mm)
+        if lower is not None:
+            raise Rejected("lip_ambiguous", f"lip found {off_nominal:+.0f} mm above the recipe's nominal, with a "
+                                            f"second edge {lip.height_mm - lower.height_mm:.0f} mm below it along the "
+                                            f"arch (a cladding's lower edge?)")
     return lip
 
 
