@@ -12,7 +12,7 @@ from sqlalchemy.orm import Session
 
 from backend.models import Event, Inspection, WheelResult
 from workers.vision.config import DEFAULT_PROCESS_TOLERANCE_MM, VehicleModel
-from workers.vision.conformance import NOT_DECIDABLE, car_verdict, cross_checks, decide_difference
+from workers.vision.conformance import CROSS_CHECK_REASONS, NOT_DECIDABLE, car_verdict, cross_checks, decide_difference
 
 AXLES = {"front": ("FL", "FR"), "rear": ("RL", "RR")}
 
@@ -45,17 +45,24 @@ def apply_cross_checks(db: Session, insp: Inspection, rows: list[WheelResult]) -
             row.verdict, row.verdict_reason = NOT_DECIDABLE, doubtful[row.position]
 
 
-def left_right_decisions(model: VehicleModel, wheels: dict[str, tuple[float | None, float | None]]) -> dict:
+def left_right_decisions(model: VehicleModel, wheels: dict[str, tuple[float | None, float | None]],
+                         doubtful: dict[str, str] | None = None) -> dict:
     """Per axle with both heights, |left - right| (the summary's left_right_mm) against the recipe's
     limit; {} when it sets none. wheels: position -> (height, U); an axle missing a height is left
-    out (the car is INCOMPLETE anyway)."""
+    out (the car is INCOMPLETE anyway). doubtful: wheels a cross-check did not decide (position ->
+    reason): their axle is not decided either."""
     limit = model.left_right_limit_mm
     if limit is None:
         return {}
+    doubtful = doubtful or {}
     out = {}
     for axle, (left, right) in AXLES.items():
         (h_left, u_left), (h_right, u_right) = wheels.get(left, (None, None)), wheels.get(right, (None, None))
         if h_left is None or h_right is None:
+            continue
+        reason = doubtful.get(left) or doubtful.get(right)
+        if reason is not None:
+            out[axle] = {"verdict": NOT_DECIDABLE, "reason": reason}
             continue
         decision = decide_difference(h_left, u_left, h_right, u_right, limit)
         out[axle] = {"verdict": decision.verdict, "reason": decision.reason}
@@ -64,7 +71,8 @@ def left_right_decisions(model: VehicleModel, wheels: dict[str, tuple[float | No
 
 def inspection_outcome(model: VehicleModel, rows: list[WheelResult]) -> tuple[str, dict]:
     """The car's verdict from its wheels' and axles' decisions, and the summary stored with it."""
-    axles = left_right_decisions(model, {r.position: (r.arch_height_mm, r.uncertainty_mm) for r in rows})
+    doubtful = {r.position: r.verdict_reason for r in rows if r.verdict_reason in CROSS_CHECK_REASONS}
+    axles = left_right_decisions(model, {r.position: (r.arch_height_mm, r.uncertainty_mm) for r in rows}, doubtful)
     verdict = car_verdict([r.verdict for r in rows] + [a["verdict"] for a in axles.values()])
     summary = {**car_differences({r.position: r.arch_height_mm for r in rows}),
                "left_right_limit_mm": model.left_right_limit_mm, "left_right_decisions": axles}

@@ -6,6 +6,8 @@ capability is judged against the specification. Migration 0004 brings old recipe
 from __future__ import annotations
 
 import csv
+import dataclasses
+import functools
 import io
 import json
 import uuid
@@ -46,18 +48,19 @@ def measurement(height: float | None, u: float | None) -> Measurement:
 
 
 def store_car(sessions, wheels: dict[str, tuple[float | None, float | None]], vin: str | None = None,
-              station_id: str = "METRO-1", cross_check: bool = False) -> str:
+              station_id: str = "METRO-1", cross_check: bool = False, model_code: str = MODEL) -> str:
     """A car measured as the worker stores it (its row builder and the car's outcome, with the
     cross-checks where asked), without images."""
     with sessions() as db:
         recipe_id = db.scalars(select(VehicleModelVersion.id).order_by(VehicleModelVersion.id)).first()
         calibration_id = db.execute(sa.text("SELECT min(id) FROM calibrations")).scalar()
-        insp = Inspection(id=str(uuid.uuid4()), vin=vin or f"METRO{uuid.uuid4().hex[:12]}", model_code=MODEL,
+        insp = Inspection(id=str(uuid.uuid4()), vin=vin or f"METRO{uuid.uuid4().hex[:12]}", model_code=model_code,
                           recipe_id=recipe_id, station_id=station_id, captured_at=utcnow(), status="done",
                           request_sha256="0" * 64, submitted_by="test:metrology")
         db.add(insp)
         db.flush()
-        rows = [_wheel_row(insp, RECIPE, pos, measurement(h, u), [], calibration_id, 1.0)
+        rows = [_wheel_row(insp, dataclasses.replace(RECIPE, code=model_code), pos, measurement(h, u), [],
+                           calibration_id, 1.0)
                 for pos, (h, u) in wheels.items()]
         db.add_all(rows)
         if cross_check:
@@ -153,6 +156,7 @@ def stored_cars(service_app, client):
 def test_cross_checks_make_unphysical_wheels_not_decidable_and_leave_their_heights(client, tokens, service_app):
     sessions = service_app.state.sessions
     mes = bearer(tokens["mes"])
+    store = functools.partial(store_car, sessions, station_id="CROSS-1", cross_check=True, model_code="CROSSM")
 
     def wheel(car_id: str, position: str) -> dict:
         doc = client.get(f"/api/v1/inspections/{car_id}", headers=mes).json()
@@ -161,20 +165,21 @@ def test_cross_checks_make_unphysical_wheels_not_decidable_and_leave_their_heigh
     # this station's line runs low at FL: 792 mm +- 0.5 (inside the specification, 790..810)
     rng = np.random.default_rng(23)
     for h in 792.0 + rng.normal(0.0, 0.5, 12):
-        store_car(sessions, {"FL": (float(h), 0.2), "FR": (792.0, 0.2), "RL": (800.0, 0.2), "RR": (800.0, 0.2)},
-                  station_id="CROSS-1", cross_check=True)
+        store({"FL": (float(h), 0.2), "FR": (792.0, 0.2), "RL": (800.0, 0.2), "RR": (800.0, 0.2)})
     # 808.5 would be OK by the specification, but is 16 mm from every car before it: not decided
-    odd = store_car(sessions, {"FL": (808.5, 0.2), "FR": (806.0, 0.2), "RL": (800.0, 0.2), "RR": (800.0, 0.2)},
-                    station_id="CROSS-1", cross_check=True)
+    odd = store({"FL": (808.5, 0.2), "FR": (806.0, 0.2), "RL": (800.0, 0.2), "RR": (800.0, 0.2)})
     fl = wheel(odd, "FL")
     assert fl["verdict"] == "NotDecidable" and fl["verdict_reason"] == "unlike_previous_cars"
     assert fl["arch_height_mm"] == 808.5  # never changed
     assert wheel(odd, "RL")["verdict"] == "OK"
     # an axle 26 mm apart: neither wheel is decided, the NOK one included
-    apart = store_car(sessions, {"FL": (792.0, 0.2), "FR": (766.0, 0.2), "RL": (800.0, 0.2), "RR": (800.0, 0.2)},
-                      station_id="CROSS-1", cross_check=True)
+    apart = store({"FL": (792.0, 0.2), "FR": (766.0, 0.2), "RL": (800.0, 0.2), "RR": (800.0, 0.2)})
     assert [wheel(apart, p)["verdict_reason"] for p in ("FL", "FR")] == ["left_right_implausible"] * 2
-    assert client.get(f"/api/v1/inspections/{apart}", headers=mes).json()["verdict"] == "NotDecidable"
+    # and the recipe's left/right limit (3 mm) is not judged on a doubtful wheel either
+    doc = client.get(f"/api/v1/inspections/{apart}", headers=mes).json()
+    assert doc["summary"]["left_right_decisions"]["front"] == {"verdict": "NotDecidable",
+                                                               "reason": "left_right_implausible"}
+    assert doc["verdict"] == "NotDecidable"
 
 
 def test_stored_wheels_carry_u_budget_specification_and_reason(client, tokens, stored_cars):

@@ -80,6 +80,8 @@ CROSS_AXLE_MM = 25.0
 #   least CROSS_HISTORY_MIN_MM) from their median is unlike the line's process.
 CROSS_HISTORY_SDS, CROSS_HISTORY_MIN_MM, CROSS_HISTORY_MIN_CARS = 6.0, 15.0, 10
 AXLE_PAIRS = (("FL", "FR"), ("RL", "RR"))
+LEFT_RIGHT_IMPLAUSIBLE, UNLIKE_PREVIOUS_CARS = "left_right_implausible", "unlike_previous_cars"
+CROSS_CHECK_REASONS = (LEFT_RIGHT_IMPLAUSIBLE, UNLIKE_PREVIOUS_CARS)
 
 
 def cross_checks(heights: dict[str, float | None], previous: dict[str, list[float]]) -> dict[str, str]:
@@ -91,7 +93,7 @@ def cross_checks(heights: dict[str, float | None], previous: dict[str, list[floa
     for left, right in AXLE_PAIRS:
         h_left, h_right = heights.get(left), heights.get(right)
         if h_left is not None and h_right is not None and abs(h_left - h_right) > CROSS_AXLE_MM:
-            doubtful[left] = doubtful[right] = "left_right_implausible"
+            doubtful[left] = doubtful[right] = LEFT_RIGHT_IMPLAUSIBLE
     for position, height in heights.items():
         earlier = previous.get(position, [])
         if height is None or position in doubtful or len(earlier) < CROSS_HISTORY_MIN_CARS:
@@ -99,5 +101,5 @@ def cross_checks(heights: dict[str, float | None], previous: dict[str, list[floa
         median = float(np.median(earlier))
         robust_sd = 1.4826 * float(np.median(np.abs(np.asarray(earlier) - median)))
         if abs(height - median) > max(CROSS_HISTORY_SDS * robust_sd, CROSS_HISTORY_MIN_MM):
-            doubtful[position] = "unlike_previous_cars"
+            doubtful[position] = UNLIKE_PREVIOUS_CARS
     return doubtful
