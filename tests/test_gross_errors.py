@@ -137,3 +137,25 @@ def test_without_the_structure_a_high_lip_with_an_edge_along_it_below_is_doubted
     prepared = prepare(station.cameras[line["camera"]], "default")
     result = measure_with("default", read_image(FRAMES / line["image"]), prepared, model, line["camera"], None)
     assert result.reason == "lip_ambiguous" and "a cladding's lower edge?" in result.detail
+
+
+def _bench_frames():
+    return [json.loads(line) for line in (FRAMES / "bench_truth.jsonl").read_text().splitlines()]
+
+
+@pytest.mark.parametrize("line", _bench_frames(), ids=lambda line: line["image"])
+def test_the_cladding_benchs_gross_errors_are_rejected_or_measured_within_their_u(line):
+    """The seven frames of `bench accuracy --scenario cladding --per-model 288` (seed 0) reported
+    ok beyond 1 mm by the first guard (error_before_mm): a band top taken where a steepening ramp of
+    the panel's shading passed for a step above it (+28.2), faint steps of the well's texture
+    taken for the arch below (+7.3, -4.8, +1.2 to -1.3), a trapezoid's corner bending the lines'
+    curve (+1.4)."""
+    station = load_station(FRAMES / line["station"])
+    model = load_vehicle_models(FRAMES / line["models"])[line["model"]]
+    prepared = prepare(station.cameras[line["camera"]], "default")
+    result = measure_with("default", read_image(FRAMES / line["image"]), prepared, model, line["camera"], None)
+    if result.ok:  # within the requirement, and stated no worse than it
+        assert abs(result.arch_height_mm - line["arch_height_mm"]) < model.tolerance_mm
+        assert result.uncertainty_mm < model.tolerance_mm
+    else:
+        assert result.reason == "lip_not_found"

@@ -69,10 +69,12 @@ MAX_LIP_CANDIDATES = 3  # clear steps tried as the lip, lowest first
 CLADDING_TOLERANCE_MM, CLADDING_TOLERANCE_SHARE = 6.0, 0.15
 # a band's lower edge found on the mean of the top's lines (_guided_lower_edge) must drop the
 # residual by this many noise variances from the background's slope alone (a t of ~12) and be this
-# many grey levels (an 8-bit step of 0.3 on the mean of ~150 lines stands clear of their noise);
+# many grey levels (fainter ones, 0.3-0.5 on the mean of ~150 lines, were placed 1 mm off on the twin);
 # its place's standard error is from this many bootstrap resamples of the lines
-GUIDED_EVIDENCE, GUIDED_MIN_STEP_DN, GUIDED_BOOTSTRAP = 150.0, 0.3, 24
+GUIDED_EVIDENCE, GUIDED_MIN_STEP_DN, GUIDED_BOOTSTRAP = 150.0, 0.5, 24
 GUIDED_LINES, GUIDED_MAX_SE_MM = 160, 0.45  # lines across the top's span; a place less sure than this is no lip
+DOUBT_MIN_STEP_DN = 0.3  # such an edge below a suspiciously high lip doubts it (the recipe silent on cladding)
+GUIDED_HALVES_MM = 1.5  # the two halves of the lines place the edge this close, each clear, or it is no edge along the arch
 # what the lines' scatter does not show of a guided edge's place: the band's width is not quite
 # constant along the arch, and its faint step not quite a blurred step (guided errors on the twin
 # scattered 0.16 mm about a bias of 0.03 where the bootstrap alone said 0.12: 89 % covered)
@@ -200,8 +202,11 @@ def find_lip(
         def guided(top: LipEdge, width_mm: float, tol_mm: float) -> LipEdge | None:
             return _guided_lower_edge(grey, camera, top, lip_y, width_mm, tol_mm, blur_mm)
 
+        def band_top(edge: LipEdge, width_mm: float, tol_mm: float) -> bool:
+            return _edge_along(grey, camera, edge, lip_y, width_mm, tol_mm, blur_mm, MIN_STEP_DN) is not None
+
         lip = _fit_cladding(lip, cladding_mm, nominal_mm, zs, central, d_central, blur_mm, sigma_mm, lip_at, guided,
-                            above_mm=tyre_top + TYRE_TOP_MARGIN_MM)
+                            band_top, above_mm=tyre_top + TYRE_TOP_MARGIN_MM)
     # far from the nominal, beyond any build scatter, the lip is a wrong spring or a wrong edge:
     # a cladding's top, where its lower edge, the arch, is lost in a haze (+35 mm on an SUV). A
     # sharp rise near the nominal, too faint to be chosen, says which it may be: a person should look
@@ -218,25 +223,26 @@ def find_lip(
     lowest_band = min(MAX_BAND_MM, lip.height_mm - tyre_top - TYRE_TOP_MARGIN_MM)
     if cladding_mm is None and off_nominal > SUSPECT_HIGH_MM and lowest_band > MIN_BAND_MM + 2.0:
         half = 0.5 * (lowest_band - MIN_BAND_MM)
-        lower = _guided_lower_edge(grey, camera, lip, lip_y, MIN_BAND_MM + half, half, blur_mm)
+        # a doubt, not a height: a fainter edge than a guided lip's is enough
+        lower = _edge_along(grey, camera, lip, lip_y, -(MIN_BAND_MM + half), half, blur_mm, DOUBT_MIN_STEP_DN)
         if lower is not None:
             raise Rejected("lip_ambiguous", f"lip found {off_nominal:+.0f} mm above the recipe's nominal, with a "
-                                            f"second edge {lip.height_mm - lower.height_mm:.0f} mm below it along the "
-                                            f"arch (a cladding's lower edge?)")
+                                            f"second edge {-lower[0]:.0f} mm below it along the arch (a cladding's "
+                                            f"lower edge?)")
     return lip
 
 
 def _fit_cladding(lip: LipEdge, cladding_mm: float, nominal_mm: float, zs, central, d_central, blur_mm, sigma_mm,
                   lip_at: Callable[[float], LipEdge], guided: Callable[[LipEdge, float, float], LipEdge | None],
-                  above_mm: float) -> LipEdge:
+                  band_top: Callable[[LipEdge, float, float], bool], above_mm: float) -> LipEdge:
     """The lip held to the recipe's structure well -> band -> panel: the arch is the band's lower
     edge, and its top lies cladding_mm above it.
 
     Under a haze and dim light a black band's lower edge fades into the dark well while its top
     (light paint on black) stays bright: that top passes every test of a lip on its own, 20-80 mm
     too high (+51 mm reported ok on another renderer's frames). So:
-    - a sharp step cladding_mm above the edge found (the band's top, paint lighter or darker than
-      the band) makes it the lower edge: it stands;
+    - a step cladding_mm above the edge found, along it (the band's top, paint lighter or darker
+      than the band, MIN_STEP_DN or more), makes it the lower edge: it stands;
     - else, nearer the nominal as the arch than as a band's top (h - nominal < cladding_mm / 2), it
       stands too (a panel of the band's tone hides the top), unless a second edge that can be
       followed lies cladding_mm below it: two edges fit, lip_ambiguous;
@@ -246,9 +252,7 @@ def _fit_cladding(lip: LipEdge, cladding_mm: float, nominal_mm: float, zs, centr
     """
     tol = max(CLADDING_TOLERANCE_MM, CLADDING_TOLERANCE_SHARE * cladding_mm)
     h = lip.height_mm
-    top = _sharp_steps(zs, central, d_central, h + cladding_mm - tol, h + cladding_mm + tol, blur_mm, sigma_mm,
-                       rising=None)
-    if top.size:
+    if band_top(lip, cladding_mm, tol):
         return lip
     # (not on the tyre: its top's outline is a smooth curve too)
     lower = _sharp_steps(zs, central, d_central, max(h - cladding_mm - tol, above_mm), h - cladding_mm + tol, blur_mm,
@@ -279,74 +283,98 @@ def _fit_cladding(lip: LipEdge, cladding_mm: float, nominal_mm: float, zs, centr
 
 def _guided_lower_edge(grey, camera, top: LipEdge, lip_y: float, cladding_mm: float, tol: float, blur_mm: float
                        ) -> LipEdge | None:
-    """The band's lower edge `cladding_mm` below its top, found on the mean of the top's lines
-    shifted down by about that much: a step too faint for one line (1-3 grey levels under a dim
-    haze) is clear on the mean of ~150. Either way up (the well darker or lighter than the band).
-    Its place's standard error comes from the lines themselves (a bootstrap over them). None where
-    no step stands out of the lines' noise (GUIDED_EVIDENCE) or it is fainter than GUIDED_MIN_STEP_DN."""
-    points = top.edge_points_world
+    """The band's lower edge `cladding_mm` below its top (see _edge_along), as the lip; None where
+    it is not seen."""
+    found = _edge_along(grey, camera, top, lip_y, -cladding_mm, tol, blur_mm, GUIDED_MIN_STEP_DN)
+    if found is None:
+        return None
+    offset, well, step, offset_se, points = found
+    height = top.height_mm + offset
+    return dataclasses.replace(
+        top, height_mm=height, point_world=np.array([top.point_world[0], lip_y, height]),
+        contrast=abs(step), dark_level=min(well, well + step), bright_level=max(well, well + step),
+        edge_points_world=points,
+        height_se_mm=float(np.sqrt(top.height_se_mm**2 + offset_se**2 + GUIDED_MODEL_U_MM**2)), clipped=False)
+
+
+def _edge_along(grey, camera, edge: LipEdge, lip_y: float, shift_mm: float, tol: float, blur_mm: float,
+                min_step_dn: float):
+    """An edge running along `edge` about shift_mm from it (a band's other edge: below, negative),
+    found on the mean of 160 lines along the edge's curve: a step too faint for one line (0.3-3
+    grey levels under a dim haze) is clear on their mean. Either way up. It must drop the residual
+    of a smooth background by GUIDED_EVIDENCE noise variances (the panel's or the well's shading
+    is no step), be min_step_dn or more, and stand in both halves of the lines alike (a
+    texture's chance alignment does not). Returns (offset at the hub, level below, step, the
+    offset's standard error from a bootstrap over the lines, its points) or None."""
+    points = edge.edge_points_world
     if len(points) < 20:
         return None
     # a band of constant width is the arch offset along its normal: beside the apex, where the
     # curve slopes, its edges lie further apart up a vertical line, by sqrt(1 + slope^2)
-    x_hub = float(top.point_world[0])
+    x_hub = float(edge.point_world[0])
     dx = points[:, 0] - x_hub
     coef = np.polynomial.polynomial.polyfit(dx, points[:, 2], CURVE_DEGREE)
-    xs = np.linspace(dx.min(), dx.max(), GUIDED_LINES)
-    z_top = _curve(coef, xs)
+    # on the narrow span only: further out a trapezoid's corner bends the curve away from a parabola
+    xs = np.linspace(max(dx.min(), -TRACK_HALF_SPAN_MM), min(dx.max(), TRACK_HALF_SPAN_MM), GUIDED_LINES)
+    z_edge = _curve(coef, xs)
     stretch = np.hypot(1.0, np.polynomial.polynomial.polyval(xs, np.polynomial.polynomial.polyder(coef)))
     reach = 4.0 * blur_mm
-    offsets = np.arange(-cladding_mm - tol - reach, -cladding_mm + tol + reach, STEP_MM)
-    profiles, _ = _sample_lines(grey, camera, xs + x_hub, lip_y, z_top[:, None] + offsets[None, :] * stretch[:, None])
+    offsets = np.arange(shift_mm - tol - reach, shift_mm + tol + reach, STEP_MM)
+    profiles, _ = _sample_lines(grey, camera, xs + x_hub, lip_y, z_edge[:, None] + offsets[None, :] * stretch[:, None])
     seen = np.isfinite(profiles).all(axis=1)
     if seen.sum() < 20:
         return None
-    profiles = profiles[seen]
-    hub_stretch = float(np.hypot(1.0, coef[1]))
+    profiles, sides = profiles[seen], xs[seen] >= 0.0
     blurs = blur_mm * np.array([1.0, 1.5, 2.2])
-    starts = np.arange(-cladding_mm - tol, -cladding_mm + tol, 0.05)
+    starts = np.arange(shift_mm - tol, shift_mm + tol, 0.05)
     fit = _step_fit(offsets, profiles.mean(axis=0), starts, blurs)
     if fit is None:
         return None
     position, well, step, evidence = fit
-    if abs(step) < GUIDED_MIN_STEP_DN or evidence < GUIDED_EVIDENCE:
+    if abs(step) < min_step_dn or evidence < GUIDED_EVIDENCE:
         return None
-    rng = np.random.default_rng(0)  # fixed: the same frame gives the same height
     near = starts[np.abs(starts - position) <= 3.0]
+    for side in (sides, ~sides):
+        if side.sum() < 10:
+            return None
+        half = _step_fit(offsets, profiles[side].mean(axis=0), near, blurs)
+        if (half is None or half[2] * step <= 0 or abs(half[0] - position) > GUIDED_HALVES_MM
+                or half[3] < 0.5 * GUIDED_EVIDENCE):
+            return None
+    rng = np.random.default_rng(0)  # fixed: the same frame gives the same height
     resampled = [_step_fit(offsets, profiles[rng.integers(0, len(profiles), len(profiles))].mean(axis=0), near, blurs)
                  for _ in range(GUIDED_BOOTSTRAP)]
     spread = np.array([f[0] for f in resampled if f is not None])
     if len(spread) < GUIDED_BOOTSTRAP // 2:
         return None
+    hub_stretch = float(np.hypot(1.0, coef[1]))
     position_se = float(np.std(spread, ddof=1)) * hub_stretch
     if position_se > GUIDED_MAX_SE_MM:
         return None
-    lower_points = np.stack([xs + x_hub, np.full(len(xs), lip_y), z_top + position * stretch], axis=1)
-    height = top.height_mm + position * hub_stretch
-    return dataclasses.replace(
-        top, height_mm=height, point_world=np.array([top.point_world[0], lip_y, height]),
-        contrast=abs(step), dark_level=min(well, well + step), bright_level=max(well, well + step),
-        edge_points_world=lower_points,
-        height_se_mm=float(np.sqrt(top.height_se_mm**2 + position_se**2 + GUIDED_MODEL_U_MM**2)), clipped=False)
+    found = np.stack([xs + x_hub, np.full(len(xs), lip_y), z_edge + position * stretch], axis=1)
+    return position * hub_stretch, well, step, position_se, found
 
 
 def _step_fit(z, y, starts, blurs):
-    """The best blurred step on a sloping background, y = a + c z + A Phi((z - s) / blur), over
-    starts and blurs by least squares: (s, a, A, evidence), the evidence being the residual drop
-    from the background alone in noise variances (a ramp of the well's shading is no step), or None."""
+    """The best blurred step on a smooth background, y = a + c z + e z^2 + A Phi((z - s) / blur),
+    over starts and blurs by least squares: (s, a, A, evidence), the evidence being the residual
+    drop from the background alone in noise variances (the panel's or the well's shading, a ramp
+    that steepens, is no step: a line and a step fitted one at +51 mm), or None. `a` is the
+    background's level at the window's middle."""
     grid_s, grid_b = np.meshgrid(starts, blurs, indexing="ij")
     zc = z - z.mean()
     steps = ndtr((z[None, :] - grid_s.reshape(-1, 1)) / grid_b.reshape(-1, 1))  # (C, N)
-    X = np.stack([np.ones_like(steps), np.broadcast_to(zc, steps.shape), steps], axis=2)
+    X = np.stack([np.ones_like(steps), np.broadcast_to(zc, steps.shape), np.broadcast_to(zc * zc, steps.shape), steps],
+                 axis=2)
     beta, rss = _least_squares(X, y[:, None])
     best = int(np.argmin(rss[:, 0]))
-    background = np.polynomial.polynomial.polyfit(zc, y, 1)
+    background = np.polynomial.polynomial.polyfit(zc, y, 2)
     rss_background = float(((y - np.polynomial.polynomial.polyval(zc, background)) ** 2).sum())
     rss_step = float(rss[best, 0])
     if not np.isfinite(rss_step):
         return None
     evidence = (rss_background - rss_step) / max(rss_step / (len(z) - 5), 1e-6)
-    return float(grid_s.reshape(-1)[best]), float(beta[best, 0, 0]), float(beta[best, 2, 0]), evidence
+    return float(grid_s.reshape(-1)[best]), float(beta[best, 0, 0]), float(beta[best, 3, 0]), evidence
 
 
 def band_width(grey: np.ndarray, camera: Camera, x_hub: float, lip_y: float, lip_height_mm: float,
