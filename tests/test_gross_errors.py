@@ -145,11 +145,13 @@ def _bench_frames():
 
 @pytest.mark.parametrize("line", _bench_frames(), ids=lambda line: line["image"])
 def test_the_cladding_benchs_gross_errors_are_rejected_or_measured_within_their_u(line):
-    """The seven frames of `bench accuracy --scenario cladding --per-model 288` (seed 0) reported
-    ok beyond 1 mm by the first guard (error_before_mm): a band top taken where a steepening ramp of
-    the panel's shading passed for a step above it (+28.2), faint steps of the well's texture
-    taken for the arch below (+7.3, -4.8, +1.2 to -1.3), a trapezoid's corner bending the lines'
-    curve (+1.4)."""
+    """The frames `bench accuracy --scenario cladding --per-model 288` (seed 0) reported ok beyond
+    1 mm (error_before_mm). With the first guard: a band top taken where a steepening ramp of the
+    panel's shading passed for a step above it (+28.2), faint steps of the well's texture taken for
+    the arch below (+7.3, -4.8, +1.2 to -1.3), a trapezoid's corner bending the lines' curve
+    (+1.4). With the second, which looked for the top along the edge only: the same ramp on all
+    lines (+20 to +35, ten frames), and a ripple beside a smeared edge fitted as the step against
+    a smooth background (+4.8, +5.7)."""
     station = load_station(FRAMES / line["station"])
     model = load_vehicle_models(FRAMES / line["models"])[line["model"]]
     prepared = prepare(station.cameras[line["camera"]], "default")

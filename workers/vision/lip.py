@@ -74,6 +74,8 @@ CLADDING_TOLERANCE_MM, CLADDING_TOLERANCE_SHARE = 6.0, 0.15
 GUIDED_EVIDENCE, GUIDED_MIN_STEP_DN, GUIDED_BOOTSTRAP = 150.0, 0.5, 24
 GUIDED_LINES, GUIDED_MAX_SE_MM = 160, 0.45  # lines across the top's span; a place less sure than this is no lip
 DOUBT_MIN_STEP_DN = 0.3  # such an edge below a suspiciously high lip doubts it (the recipe silent on cladding)
+LINE_FOOT_MM = 10.0  # a moulded edge's bright line is at most this high
+RAW_STEP_SHARE = 0.5  # of a fitted step, the levels 1-3 mm either side must show this much
 GUIDED_HALVES_MM = 1.5  # the two halves of the lines place the edge this close, each clear, or it is no edge along the arch
 # what the lines' scatter does not show of a guided edge's place: the band's width is not quite
 # constant along the arch, and its faint step not quite a blurred step (guided errors on the twin
@@ -241,8 +243,9 @@ def _fit_cladding(lip: LipEdge, cladding_mm: float, nominal_mm: float, zs, centr
     Under a haze and dim light a black band's lower edge fades into the dark well while its top
     (light paint on black) stays bright: that top passes every test of a lip on its own, 20-80 mm
     too high (+51 mm reported ok on another renderer's frames). So:
-    - a step cladding_mm above the edge found, along it (the band's top, paint lighter or darker
-      than the band, MIN_STEP_DN or more), makes it the lower edge: it stands;
+    - a step cladding_mm above the edge found, sharp on the central lines and along the edge on
+      all (the band's top, paint lighter or darker than the band, MIN_STEP_DN or more), makes it
+      the lower edge: it stands;
     - else, nearer the nominal as the arch than as a band's top (h - nominal < cladding_mm / 2), it
       stands too (a panel of the band's tone hides the top), unless a second edge that can be
       followed lies cladding_mm below it: two edges fit, lip_ambiguous;
@@ -252,7 +255,11 @@ def _fit_cladding(lip: LipEdge, cladding_mm: float, nominal_mm: float, zs, centr
     """
     tol = max(CLADDING_TOLERANCE_MM, CLADDING_TOLERANCE_SHARE * cladding_mm)
     h = lip.height_mm
-    if band_top(lip, cladding_mm, tol):
+    # the band's top: a sharp step on the central lines, and one along the edge on all of them (a
+    # steepening ramp of the panel's shading passes for either alone: +28 mm, +20 to +35 mm)
+    top = _sharp_steps(zs, central, d_central, h + cladding_mm - tol, h + cladding_mm + tol, blur_mm, sigma_mm,
+                       rising=None)
+    if top.size and band_top(lip, cladding_mm, tol):
         return lip
     # (not on the tyre: its top's outline is a smooth curve too)
     lower = _sharp_steps(zs, central, d_central, max(h - cladding_mm - tol, above_mm), h - cladding_mm + tol, blur_mm,
@@ -332,6 +339,26 @@ def _edge_along(grey, camera, edge: LipEdge, lip_y: float, shift_mm: float, tol:
         return None
     position, well, step, evidence = fit
     if abs(step) < min_step_dn or evidence < GUIDED_EVIDENCE:
+        return None
+    if shift_mm < 0:
+        # a band's moulded lower edge is a bright line a few mm high: its top may be the stronger
+        # step, and the arch is the line's foot, the opposite step just below (+4.8 and +5.7 mm)
+        below = offsets < position - 1.0
+        foot_starts = starts[(starts >= position - LINE_FOOT_MM) & (starts <= position - 1.5)]
+        if below.sum() > 10 and foot_starts.size:
+            foot = _step_fit(offsets[below], profiles.mean(axis=0)[below], foot_starts, blurs)
+            if foot is not None and foot[2] * step < 0 and abs(foot[2]) >= min_step_dn and foot[3] >= GUIDED_EVIDENCE:
+                position, well, step, evidence = foot
+    # the step must show in the levels themselves, not only against the fitted background: a
+    # smooth background swallows a smeared edge, and a ripple beside it is fitted as the step
+    # (+5.7 mm: 0.2 grey levels measured as 2.4)
+    mean = profiles.mean(axis=0)
+    raw_below = mean[(offsets >= position - 3.0) & (offsets <= position - 1.0)]
+    raw_above = mean[(offsets >= position + 1.0) & (offsets <= position + 3.0)]
+    if raw_below.size == 0 or raw_above.size == 0:
+        return None
+    raw_step = float(raw_above.mean() - raw_below.mean())
+    if raw_step * step <= 0 or abs(raw_step) < RAW_STEP_SHARE * abs(step):
         return None
     near = starts[np.abs(starts - position) <= 3.0]
     for side in (sides, ~sides):
