@@ -205,7 +205,7 @@ def find_lip(
             return _guided_lower_edge(grey, camera, top, lip_y, width_mm, tol_mm, blur_mm)
 
         def band_top(edge: LipEdge, width_mm: float, tol_mm: float) -> bool:
-            return _edge_along(grey, camera, edge, lip_y, width_mm, tol_mm, blur_mm, MIN_STEP_DN) is not None
+            return _edge_along(grey, camera, edge, lip_y, width_mm, tol_mm, blur_mm, MIN_STEP_DN, place=False) is not None
 
         lip = _fit_cladding(lip, cladding_mm, nominal_mm, zs, central, d_central, blur_mm, sigma_mm, lip_at, guided,
                             band_top, above_mm=tyre_top + TYRE_TOP_MARGIN_MM)
@@ -226,7 +226,8 @@ def find_lip(
     if cladding_mm is None and off_nominal > SUSPECT_HIGH_MM and lowest_band > MIN_BAND_MM + 2.0:
         half = 0.5 * (lowest_band - MIN_BAND_MM)
         # a doubt, not a height: a fainter edge than a guided lip's is enough
-        lower = _edge_along(grey, camera, lip, lip_y, -(MIN_BAND_MM + half), half, blur_mm, DOUBT_MIN_STEP_DN)
+        lower = _edge_along(grey, camera, lip, lip_y, -(MIN_BAND_MM + half), half, blur_mm, DOUBT_MIN_STEP_DN,
+                            place=False)
         if lower is not None:
             raise Rejected("lip_ambiguous", f"lip found {off_nominal:+.0f} mm above the recipe's nominal, with a "
                                             f"second edge {-lower[0]:.0f} mm below it along the arch (a cladding's "
@@ -305,14 +306,16 @@ def _guided_lower_edge(grey, camera, top: LipEdge, lip_y: float, cladding_mm: fl
 
 
 def _edge_along(grey, camera, edge: LipEdge, lip_y: float, shift_mm: float, tol: float, blur_mm: float,
-                min_step_dn: float):
+                min_step_dn: float, place: bool = True):
     """An edge running along `edge` about shift_mm from it (a band's other edge: below, negative),
     found on the mean of 160 lines along the edge's curve: a step too faint for one line (0.3-3
     grey levels under a dim haze) is clear on their mean. Either way up. It must drop the residual
     of a smooth background by GUIDED_EVIDENCE noise variances (the panel's or the well's shading
     is no step), be min_step_dn or more, and stand in both halves of the lines alike (a
     texture's chance alignment does not). Returns (offset at the hub, level below, step, the
-    offset's standard error from a bootstrap over the lines, its points) or None."""
+    offset's standard error from a bootstrap over the lines, its points) or None. place False:
+    whether there is one is all that is asked, and the bootstrap (most of the cost) is skipped
+    (the standard error then None)."""
     points = edge.edge_points_world
     if len(points) < 20:
         return None
@@ -368,17 +371,19 @@ def _edge_along(grey, camera, edge: LipEdge, lip_y: float, shift_mm: float, tol:
         if (half is None or half[2] * step <= 0 or abs(half[0] - position) > GUIDED_HALVES_MM
                 or half[3] < 0.5 * GUIDED_EVIDENCE):
             return None
+    hub_stretch = float(np.hypot(1.0, coef[1]))
+    found = np.stack([xs + x_hub, np.full(len(xs), lip_y), z_edge + position * stretch], axis=1)
+    if not place:
+        return position * hub_stretch, well, step, None, found
     rng = np.random.default_rng(0)  # fixed: the same frame gives the same height
     resampled = [_step_fit(offsets, profiles[rng.integers(0, len(profiles), len(profiles))].mean(axis=0), near, blurs)
                  for _ in range(GUIDED_BOOTSTRAP)]
     spread = np.array([f[0] for f in resampled if f is not None])
     if len(spread) < GUIDED_BOOTSTRAP // 2:
         return None
-    hub_stretch = float(np.hypot(1.0, coef[1]))
     position_se = float(np.std(spread, ddof=1)) * hub_stretch
     if position_se > GUIDED_MAX_SE_MM:
         return None
-    found = np.stack([xs + x_hub, np.full(len(xs), lip_y), z_edge + position * stretch], axis=1)
     return position * hub_stretch, well, step, position_se, found
 
 
