@@ -259,7 +259,7 @@ def _fit_cladding(lip: LipEdge, cladding_mm: float, nominal_mm: float, zs, centr
     # the band's top: a sharp step on the central lines, and one along the edge on all of them (a
     # steepening ramp of the panel's shading passes for either alone: +28 mm, +20 to +35 mm)
     top = _sharp_steps(zs, central, d_central, h + cladding_mm - tol, h + cladding_mm + tol, blur_mm, sigma_mm,
-                       rising=None)
+                       rising=False)
     if top.size and band_top(lip, cladding_mm, tol):
         return lip
     # (not on the tyre: its top's outline is a smooth curve too)
@@ -335,9 +335,10 @@ def _edge_along(grey, camera, edge: LipEdge, lip_y: float, shift_mm: float, tol:
     if seen.sum() < 20:
         return None
     profiles, sides = profiles[seen], xs[seen] >= 0.0
+    mean = profiles.mean(axis=0)
     blurs = blur_mm * np.array([1.0, 1.5, 2.2])
     starts = np.arange(shift_mm - tol, shift_mm + tol, 0.05)
-    fit = _step_fit(offsets, profiles.mean(axis=0), starts, blurs)
+    fit = _step_fit(offsets, mean, starts, blurs)
     if fit is None:
         return None
     position, well, step, evidence = fit
@@ -349,13 +350,12 @@ def _edge_along(grey, camera, edge: LipEdge, lip_y: float, shift_mm: float, tol:
         below = offsets < position - 1.0
         foot_starts = starts[(starts >= position - LINE_FOOT_MM) & (starts <= position - 1.5)]
         if below.sum() > 10 and foot_starts.size:
-            foot = _step_fit(offsets[below], profiles.mean(axis=0)[below], foot_starts, blurs)
+            foot = _step_fit(offsets[below], mean[below], foot_starts, blurs)
             if foot is not None and foot[2] * step < 0 and abs(foot[2]) >= min_step_dn and foot[3] >= GUIDED_EVIDENCE:
                 position, well, step, evidence = foot
     # the step must show in the levels themselves, not only against the fitted background: a
     # smooth background swallows a smeared edge, and a ripple beside it is fitted as the step
     # (+5.7 mm: 0.2 grey levels measured as 2.4)
-    mean = profiles.mean(axis=0)
     raw_below = mean[(offsets >= position - 3.0) & (offsets <= position - 1.0)]
     raw_above = mean[(offsets >= position + 1.0) & (offsets <= position + 3.0)]
     if raw_below.size == 0 or raw_above.size == 0:
@@ -410,7 +410,7 @@ def _step_fit(z, y, starts, blurs):
 
 
 def band_width(grey: np.ndarray, camera: Camera, x_hub: float, lip_y: float, lip_height_mm: float,
-               blur_mm: float) -> float | None:
+               blur_px: float) -> float | None:
     """The width of a cladding band above a lip found at lip_height_mm (a master car's frame, where
     the lip is known to be the arch): the lowest sharp step 12-200 mm above it whose sides differ
     in tone by BAND_MIN_RATIO or more (above the frame's black). None: no band seen (the panel
@@ -425,11 +425,12 @@ def band_width(grey: np.ndarray, camera: Camera, x_hub: float, lip_y: float, lip
         return None
     central = profiles.mean(axis=0)
     u, v = pixels[0][SELECTION_HALF_LINES][inside], pixels[1][SELECTION_HALF_LINES][inside]
-    sigma_mm = 0.9 * float(np.median(STEP_MM / np.hypot(np.diff(u), np.diff(v))))
+    mm_per_px = float(np.median(STEP_MM / np.hypot(np.diff(u), np.diff(v))))
+    sigma_mm, blur_mm = 0.9 * mm_per_px, max(blur_px * mm_per_px, STEP_MM)  # as find_lip has them
     d = derivative(central[None, :], STEP_MM, sigma_mm)[0]
     black = black_level(grey)
     steps = np.sort(_sharp_steps(zs, central, d, lip_height_mm + MIN_BAND_MM, lip_height_mm + MAX_BAND_MM,
-                                 blur_mm, sigma_mm, rising=None))
+                                 blur_mm, sigma_mm, rising=False))
     for z in steps:
         band = central[(zs > lip_height_mm + 3.0) & (zs < z - 3.0)]
         panel = central[(zs > z + 3.0) & (zs < z + BAND_TONE_MM)]
@@ -441,9 +442,9 @@ def band_width(grey: np.ndarray, camera: Camera, x_hub: float, lip_y: float, lip
     return None
 
 
-def _sharp_steps(zs, profile, d, lo, hi, blur_mm, sigma_mm, rising: bool | None) -> np.ndarray:
+def _sharp_steps(zs, profile, d, lo, hi, blur_mm, sigma_mm, rising: bool) -> np.ndarray:
     """Heights in [lo, hi] of steps of at least SHARP_RISE_DN as sharp as the optics blur an edge,
-    strongest first; rising True: dark below, False: bright below, None: either."""
+    strongest first; rising True: dark below only, False: either way."""
     sel = np.flatnonzero((zs >= lo) & (zs <= hi))
     below_lo, below_hi = int(LEVEL_BELOW_MM[1] / STEP_MM), int(LEVEL_BELOW_MM[0] / STEP_MM)
     above_lo, above_hi = int(LEVEL_ABOVE_MM[0] / STEP_MM), int(LEVEL_ABOVE_MM[1] / STEP_MM)
@@ -451,7 +452,7 @@ def _sharp_steps(zs, profile, d, lo, hi, blur_mm, sigma_mm, rising: bool | None)
     if sel.size == 0:
         return np.empty(0)
     found = []
-    for sign in ((1.0,) if rising else (-1.0,) if rising is False else (1.0, -1.0)):
+    for sign in ((1.0,) if rising else (1.0, -1.0)):
         g = sign * d
         peaks = sel[(g[sel] >= g[sel - 1]) & (g[sel] > g[sel + 1]) & (g[sel] > 0)]
         if peaks.size == 0:

@@ -101,13 +101,8 @@ BAND_AGREEMENT_MM = 3.0  # the master frames' band widths agree within this, or 
 
 def _band_width(frame: np.ndarray, camera: Camera, model: VehicleModel, m: Measurement) -> float | None:
     lip_y = m.quality["wheel_plane_y_mm"] + camera.outboard_sign * model.lip_offset_mm
-    blur_mm = m.quality["rim_edge_sigma_px"] * _mm_per_px(camera, np.array(m.hub_center_mm), lip_y, m.arch_height_raw_mm)
-    return band_width(to_grey(frame), camera, m.hub_center_mm[0], lip_y, m.arch_height_raw_mm, blur_mm)
-
-
-def _mm_per_px(camera: Camera, hub: np.ndarray, lip_y: float, height_mm: float) -> float:
-    u, v = camera.project_xz(np.array([hub[0], hub[0]]), np.array([height_mm, height_mm + 10.0]), lip_y)
-    return 10.0 / float(np.hypot(u[1] - u[0], v[1] - v[0]))
+    return band_width(to_grey(frame), camera, m.hub_center_mm[0], lip_y, m.arch_height_raw_mm,
+                      m.quality["rim_edge_sigma_px"])
 
 
 def learned_structure(widths: list[float | None], model: VehicleModel) -> ArchStructure | None:
