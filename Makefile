@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CHROMIUM := /usr/bin/chromium
 
-.PHONY: run test setup demo bench clean
+.PHONY: run test lint setup demo bench clean
 
 setup: $(STAMP)
 
@@ -28,6 +28,13 @@ demo: setup
 
 test: setup $(CHROMIUM)
 	$(BIN)/python -m pytest -q
+
+# Lint (pinned in pyproject's dev extras): ruff on everything, mypy on the measuring core and the
+# SPC statistics, and the one-way layers of [tool.importlinter].
+lint: setup
+	$(BIN)/ruff check .
+	$(BIN)/mypy
+	$(BIN)/lint-imports
 
 # The dashboard's browser tests drive Debian's chromium (Playwright never downloads a browser).
 $(CHROMIUM):

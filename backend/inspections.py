@@ -94,7 +94,7 @@ class Submission:
 def parse_captured_at(text: str) -> datetime:
     shown = text[:64]
     try:
-        value = datetime.fromisoformat(text.replace("Z", "+00:00"))
+        value = datetime.fromisoformat(text)
     except ValueError:
         raise APIError(422, "invalid_field", f"captured_at '{shown}' is not an ISO 8601 time", "captured_at") from None
     if value.tzinfo is None:

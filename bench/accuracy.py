@@ -269,8 +269,8 @@ def run_repeatability(repeat: int, method: str = "default", seed: int = 0, toler
 
 def format_table(report: dict) -> str:
     rows = [f"scenario {report['scenario']}  method {report['method']}  localiser {report['localiser']}",
-            f"{'model':<8}{'N':>6}{'rej':>6}{'MAE mm':>10}{'max mm':>10}{'SD mm':>10}{'bias mm':>10}"
-            f"{'|e|<=U':>8}{'med U':>8}"]
+            (f"{'model':<8}{'N':>6}{'rej':>6}{'MAE mm':>10}{'max mm':>10}{'SD mm':>10}{'bias mm':>10}"
+            f"{'|e|<=U':>8}{'med U':>8}")]
     for name, s in [*report["per_model"].items(), ("overall", report["overall"])]:
         rows.append(
             f"{name:<8}{s['n']:>6}{s['rejected']:>6}{s['mae_mm']:>10.4f}{s['max_abs_mm']:>10.4f}"

@@ -58,10 +58,11 @@ class FaultConfig:
     settle_timeout_s: float = 300.0
 
 
-def run_faults(config: FaultConfig = FaultConfig(), faults: tuple[str, ...] = FAULTS, echo=print) -> list[dict]:
+def run_faults(config: FaultConfig | None = None, faults: tuple[str, ...] = FAULTS, echo=print) -> list[dict]:
     for fault in faults:
         if fault not in FAULTS:
             raise ValueError(f"unknown fault '{fault}' (one of {', '.join(FAULTS)})")
+    config = config or FaultConfig()
     folder = Path(tempfile.mkdtemp(prefix="wheelarch-faults-"))
     camera = TwinCamera()
     camera.truth_path()
@@ -196,8 +197,8 @@ def _in_capture_order(stack: ServiceStack, captured: list[str]) -> bool:
 
 
 def format_faults(results: list[dict]) -> str:
-    lines = [f"{'fault':<18}{'submitted':>10}{'stored':>8}{'duplicated':>11}{'webhooks':>9}{'lost':>6}"
-             f"{'resent':>7}{'requeued':>9}{'seconds':>9}"]
+    lines = [(f"{'fault':<18}{'submitted':>10}{'stored':>8}{'duplicated':>11}{'webhooks':>9}{'lost':>6}"
+             f"{'resent':>7}{'requeued':>9}{'seconds':>9}")]
     for r in results:
         lines.append(f"{r['fault']:<18}{r['submitted']:>10}{r['stored']:>8}{r['duplicated']:>11}{r['webhooks']:>9}"
                      f"{r['lost']:>6}{r['resent']:>7}{r['requeued']:>9}{r['seconds']:>9}")

@@ -220,7 +220,7 @@ def field_cases(car: Car) -> list[Case]:
     cases = [Case(name, "fields", "POST", "/api/v1/inspections", "station", code, field_name, None,
                   car.form("WHOSTILEFIELDS01", fields=extra))
              for name, (extra, code, field_name) in FIELD_CASES.items()]
-    name, data, kind = car.frames["FL"]
+    name, data, _kind = car.frames["FL"]
     cases.append(Case("content_type_100_characters", "fields", "POST", "/api/v1/inspections", "station",
                       "invalid_field", "FL", "content type",
                       car.form("WHOSTILEFIELDS02", replace={"FL": [(name, data, "image/" + "x" * 94)]})))

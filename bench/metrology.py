@@ -89,10 +89,10 @@ def run_verdicts(cars: int, seed: int = 0, scenario: str = "field", process_sd_m
 
 def format_verdicts(report: dict) -> str:
     return "\n".join([
-        f"{report['cars']} cars, {report['wheels']} wheels ({report['scenario']}, process SD "
-        f"{report['process_sd_mm']} mm, {report['truly_out_of_spec']} wheels truly out of specification)",
-        f"OK {report['ok']}  NOK {report['nok']}  NotDecidable {report['not_decidable']} "
-        f"({report['not_decidable_share']:.1%})  rejected {report['rejected']}",
+        (f"{report['cars']} cars, {report['wheels']} wheels ({report['scenario']}, process SD "
+        f"{report['process_sd_mm']} mm, {report['truly_out_of_spec']} wheels truly out of specification)"),
+        (f"OK {report['ok']}  NOK {report['nok']}  NotDecidable {report['not_decidable']} "
+        f"({report['not_decidable_share']:.1%})  rejected {report['rejected']}"),
         f"false accept {report['false_accept']}  false reject {report['false_reject']}",
         "cars: " + ", ".join(f"{k} {v}" for k, v in sorted(report["car_verdicts"].items())),
         "reasons: " + (", ".join(f"{k} {v}" for k, v in sorted(report["reasons"].items())) or "none"),
@@ -135,8 +135,8 @@ def run_master(per_pair: int, seed: int = 0, scenario: str = "field", progress: 
 
 
 def format_master(report: dict) -> str:
-    rows = [f"master car per (camera, model), files off by their stated uncertainties ({report['scenario']}, "
-            f"{report['per_pair']} cars per pair, the first the master)",
+    rows = [(f"master car per (camera, model), files off by their stated uncertainties ({report['scenario']}, "
+            f"{report['per_pair']} cars per pair, the first the master)"),
             f"{'':<16}{'N':>6}{'rej':>6}{'MAE mm':>10}{'max mm':>10}{'|e|<=U':>8}{'med U':>8}"]
     for name in ("before_master", "after_master"):
         s = report[name]

@@ -116,8 +116,8 @@ def run_spc_bench(n: int = 100_000, repeats: int = 15, echo=print) -> dict:
 
 
 def format_spc(report: dict) -> str:
-    lines = [f"SPC chart endpoint, {report['n']} stored heights of one model/position, PostgreSQL, "
-             f"{report['repeats']} requests each", f"{'request':<22}{'points':>8}{'median ms':>11}{'max ms':>9}{'MB':>7}"]
+    lines = [(f"SPC chart endpoint, {report['n']} stored heights of one model/position, PostgreSQL, "
+             f"{report['repeats']} requests each"), f"{'request':<22}{'points':>8}{'median ms':>11}{'max ms':>9}{'MB':>7}"]
     for name, c in report["cases"].items():
         lines.append(f"{name:<22}{c['points']:>8}{c['median_ms']:>11.1f}{c['max_ms']:>9.1f}{c['bytes'] / 1e6:>7.2f}")
     return "\n".join(lines)

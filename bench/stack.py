@@ -140,7 +140,7 @@ class PrivateRedis:
     def start(self) -> None:
         self.proc = subprocess.Popen(["redis-server", "--port", str(self.port), "--bind", "127.0.0.1", "--save", "",
                                       "--appendonly", "no", "--dir", str(self.folder)],
-                                     stdout=open(self.folder / "redis.log", "ab"), stderr=subprocess.STDOUT)
+                                     stdout=open(self.folder / "redis.log", "ab"), stderr=subprocess.STDOUT)  # the server's log while it runs  # noqa: SIM115
         _wait_port(self.port)
 
     def stop(self) -> None:
@@ -165,7 +165,7 @@ class PrivatePostgres:
 
     def _pg(self, *args: str, check: bool = True) -> subprocess.CompletedProcess:
         # PostgreSQL refuses to run as root: its commands run as the postgres user
-        done = subprocess.run(["runuser", "-u", "postgres", "--", *args], capture_output=True, text=True)
+        done = subprocess.run(["runuser", "-u", "postgres", "--", *args], capture_output=True, text=True, check=False)
         if check and done.returncode != 0:
             raise RuntimeError(f"{Path(args[0]).name} failed ({done.returncode}): {done.stderr.strip()[-500:]}")
         return done
@@ -216,7 +216,7 @@ class ServiceStack:
         self.url = f"http://127.0.0.1:{self.port}"
         self.api: subprocess.Popen | None = None
         self.workers: list[subprocess.Popen] = []
-        self._log = open(self.folder / "processes.log", "ab")
+        self._log = open(self.folder / "processes.log", "ab")  # closed by stop()  # noqa: SIM115
         self.engine = None
         self.creds: dict = {}
 

@@ -70,11 +70,11 @@ def evaluate(detector: HubDetector, items: list[LabelledImage], min_score: float
 def format_report(report: dict) -> str:
     lines = [
         f"images {report['n_images']}  boxes {report['n_boxes']}  input {report['input_size'][0]}x{report['input_size'][1]}",
-        f"mAP@0.5 {report['map50']:.4f}  mAP@0.5:0.95 {report['map50_95']:.4f}  "
+        (f"mAP@0.5 {report['map50']:.4f}  mAP@0.5:0.95 {report['map50_95']:.4f}  "
         f"recall {report['recall']:.4f} (score >= {report['min_score']}; misses {report['misses']}, "
-        f"false positives {report['false_positives']})",
-        f"box-centre error {report['center_error_px']:.2f} px mean, {report['center_error_max_px']:.2f} px max "
-        f"(full resolution); mean IoU {report['mean_iou']:.3f}",
+        f"false positives {report['false_positives']})"),
+        (f"box-centre error {report['center_error_px']:.2f} px mean, {report['center_error_max_px']:.2f} px max "
+        f"(full resolution); mean IoU {report['mean_iou']:.3f}"),
     ]
     if "hub_center_error_px" in report:
         lines.append(f"hub-centre error via the reference plane {report['hub_center_error_px']:.2f} px mean, "

@@ -118,8 +118,8 @@ def render_board(camera: Camera, board: BoardSpec, R_wb: np.ndarray, t_wb: np.nd
     if np.any(camera.world_to_camera(world)[:, 2] <= 0):
         raise ValueError("the board reaches behind the camera")
     uv = camera.project(world)
-    u_lo, v_lo = (max(int(math.floor(c)) - 3, 0) for c in uv.min(axis=0))
-    u_hi, v_hi = (min(int(math.ceil(c)) + 4, lim) for c, lim in zip(uv.max(axis=0), (width, height)))
+    u_lo, v_lo = (max(math.floor(c) - 3, 0) for c in uv.min(axis=0))
+    u_hi, v_hi = (min(math.ceil(c) + 4, lim) for c, lim in zip(uv.max(axis=0), (width, height)))
     if u_lo >= u_hi or v_lo >= v_hi:
         return sensor_readout(rad, look.blur_sigma_px, look.electrons_per_dn, look.read_noise_dn, noise_rng)
     box = rays[v_lo + 1:v_hi + 1, u_lo + 1:u_hi + 1].reshape(-1, 3)

@@ -126,7 +126,7 @@ def shake(image: np.ndarray, length_px: float, angle_rad: float) -> np.ndarray:
     kernel = np.zeros((size, size), np.float32)
     c = size // 2
     dx, dy = np.cos(angle_rad) * length_px / 2, np.sin(angle_rad) * length_px / 2
-    cv2.line(kernel, (int(round(c - dx)), int(round(c - dy))), (int(round(c + dx)), int(round(c + dy))), 1.0, 1)
+    cv2.line(kernel, (round(c - dx), round(c - dy)), (round(c + dx), round(c + dy)), 1.0, 1)
     kernel /= kernel.sum()
     return cv2.filter2D(image, -1, kernel, borderType=cv2.BORDER_REPLICATE)
 

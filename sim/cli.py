@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Optional
 
 import typer
 
@@ -25,18 +24,18 @@ def render(
     out: Path = typer.Option(..., "--out", help="output folder (images/, truth.jsonl, station.json, models.json)"),
     scenario: str = typer.Option("field", "--scenario", help=f"one of: {', '.join(SCENARIOS)}"),
     count: int = typer.Option(1, "--count", min=1, help="frames per (camera, model)"),
-    station: Optional[Path] = typer.Option(None, "--station", help="station.json (default: the built-in station)"),
-    camera: Optional[list[str]] = typer.Option(None, "--camera", help="wheel position(s); default: all"),
-    model: Optional[list[str]] = typer.Option(None, "--model", help="model code(s); default: all"),
-    vehicle_model: Optional[Path] = typer.Option(None, "--vehicle-model", help="recipe file (one or an array)"),
+    station: Path | None = typer.Option(None, "--station", help="station.json (default: the built-in station)"),
+    camera: list[str] | None = typer.Option(None, "--camera", help="wheel position(s); default: all"),
+    model: list[str] | None = typer.Option(None, "--model", help="model code(s); default: all"),
+    vehicle_model: Path | None = typer.Option(None, "--vehicle-model", help="recipe file (one or an array)"),
     seed: int = typer.Option(0, "--seed"),
-    image_format: Optional[str] = typer.Option(None, "--format", help="png or jpg (default: mixed, per scenario)"),
+    image_format: str | None = typer.Option(None, "--format", help="png or jpg (default: mixed, per scenario)"),
     workers: int = typer.Option(1, "--workers", min=1, help="parallel processes"),
     out_of_tolerance: float = typer.Option(0.0, "--out-of-tolerance-fraction", min=0.0, max=1.0,
                                            help="share of cars 12-40 mm off nominal (default 0)"),
     inputs: str = typer.Option("exact", "--inputs", help="exact, or perturbed: each (camera, model)'s station and "
                                                          "recipe files off by their stated uncertainties"),
-    process_sd_mm: Optional[float] = typer.Option(None, "--process-sd-mm", min=0.0,
+    process_sd_mm: float | None = typer.Option(None, "--process-sd-mm", min=0.0,
                                                   help="true heights from a line's process N(nominal, SD)"),
     progress: bool = typer.Option(False, "--progress/--no-progress"),
 ) -> None:
@@ -76,7 +75,7 @@ def render(
 @app.command("export-station")
 def export_station(
     out: Path = typer.Option(..., "--out", help="station.json to write"),
-    view_angle: Optional[float] = typer.Option(None, "--view-angle", help="degrees off the axle: an oblique "
+    view_angle: float | None = typer.Option(None, "--view-angle", help="degrees off the axle: an oblique "
                                                                          "station (sim.catalog.oblique_station) "
                                                                          "instead of the built-in one"),
     distance_mm: float = typer.Option(1800.0, "--distance-mm", help="oblique: camera to nominal hub, along the floor"),
@@ -106,7 +105,7 @@ def export_models(out: Path = typer.Option(..., "--out", help="models.json to wr
 
 @app.command("render-series")
 def render_series_cmd(
-    out: Optional[Path] = typer.Option(None, "--out", help="output folder (images/, heights.csv, station.json, "
+    out: Path | None = typer.Option(None, "--out", help="output folder (images/, heights.csv, station.json, "
                                                             "models.json); default: the cache"),
     camera: str = typer.Option("FL", "--camera", help="wheel position"),
     model: str = typer.Option("A", "--model", help="model code"),

@@ -182,8 +182,7 @@ def render_set(scenario: str, count: int, seed: int = 0, station: Station | None
 
     truth_path = out_dir / TRUTH_FILE
     with open(truth_path, "w", encoding="utf-8") as fh:
-        for line in lines:
-            fh.write(json.dumps(line) + "\n")
+        fh.writelines(json.dumps(line) + "\n" for line in lines)
     (out_dir / DONE_MARKER).write_text("ok\n")
     return truth_path
 

@@ -17,7 +17,7 @@ import hashlib
 import math
 import os
 from dataclasses import dataclass, replace
-from functools import lru_cache
+from functools import lru_cache, cache
 from pathlib import Path
 
 import cv2
@@ -151,7 +151,7 @@ def truth_for(camera: Camera, model: VehicleModel, car: CarInstance) -> dict:
 
 # ------------------------------------------------------------------------------------------------
 # procedural textures, sampled in world millimetres
-@lru_cache(maxsize=None)
+@cache
 def _noise_texture(sigma_texels: float, size: int = 512, seed: int = 7) -> np.ndarray:
     """Tileable Gaussian-filtered noise, zero mean, unit standard deviation."""
     rng = np.random.default_rng(seed + int(sigma_texels * 1000))
@@ -269,13 +269,13 @@ def _hubcap_profile(car: CarInstance):
     return profile
 
 
-def _solve_revolution(fr: "_Frame", dx, dy, dz, profile, iterations: int = 3):
+def _solve_revolution(fr: _Frame, dx, dy, dz, profile, iterations: int = 3):
     """Newton on t for C + t*d lying on Y = hub_y + s*g(r); returns t (inf: no hit), rel x, rel z, r, g'."""
     with np.errstate(all="ignore"):
         return _newton_revolution(fr, dx, dy, dz, profile, iterations)
 
 
-def _newton_revolution(fr: "_Frame", dx, dy, dz, profile, iterations: int):
+def _newton_revolution(fr: _Frame, dx, dy, dz, profile, iterations: int):
     y0, s = fr.car.hub_y, fr.s
     t = (y0 - fr.cy) / dy
     x = fr.cx + t * dx - fr.car.hub_x
@@ -945,7 +945,7 @@ def surface_ids(camera: Camera, car: CarInstance, pixels: np.ndarray) -> np.ndar
 def aa_sample_offsets(count: int = AA_SAMPLES) -> np.ndarray:
     """N-rooks offsets in [-0.5, 0.5): every x distinct and every y distinct (1/N quantisation)."""
     k = np.arange(count)
-    stride = 13 if count == 32 else max(1, int(round(count * 0.4)) | 1)
+    stride = 13 if count == 32 else max(1, round(count * 0.4) | 1)
     while math.gcd(stride, count) != 1:
         stride += 2
     ox = ((k * stride) % count + 0.5) / count - 0.5
@@ -1006,13 +1006,13 @@ def _motion_kernel(camera: Camera, car: CarInstance, exposure_ms: float = EXPOSU
     length = float(np.hypot(*vec))
     if length < 0.05:
         return None
-    half = int(math.ceil(length / 2)) + 1
+    half = math.ceil(length / 2) + 1
     size = 2 * half + 1
     kernel = np.zeros((size, size), np.float64)
     steps = max(64, int(length * 32))
     for f in (np.arange(steps) + 0.5) / steps - 0.5:
         px, py = half + f * vec[0], half + f * vec[1]
-        x0, y0 = int(math.floor(px)), int(math.floor(py))
+        x0, y0 = math.floor(px), math.floor(py)
         ax, ay = px - x0, py - y0
         kernel[y0, x0] += (1 - ax) * (1 - ay)
         kernel[y0, x0 + 1] += ax * (1 - ay)

@@ -117,7 +117,7 @@ def start_api(settings: Settings, log_path: Path, env: dict[str, str] | None = N
     import httpx
 
     port = free_port()
-    proc = spawn(settings, ["serve", "--port", str(port)], open(log_path, "wb"), env)
+    proc = spawn(settings, ["serve", "--port", str(port)], open(log_path, "wb"), env)  # the child's log  # noqa: SIM115
     url = f"http://127.0.0.1:{port}"
 
     def ready():

@@ -155,10 +155,10 @@ def test_capture_once_spools_when_the_api_is_down_and_says_so(tmp_path, camera):
     down = f"http://127.0.0.1:{free_port()}"
     run = subprocess.run([sys.executable, "-m", "wheelarch.cli", "capture", "once", "--vin", "WTWINCLI00000001",
                           "--model", "G", "--url", down, "--key", "k", "--spool", str(tmp_path), "--wait-s", "0.5"],
-                         capture_output=True, text=True, timeout=120)
+                         capture_output=True, text=True, timeout=120, check=False)
     assert run.returncode == 3, run.stdout + run.stderr
     assert "1 car(s) left" in run.stdout
     assert [c.meta["form"]["vin"] for c in Spool(tmp_path).pending()] == ["WTWINCLI00000001"]
     bad = subprocess.run([sys.executable, "-m", "wheelarch.cli", "capture", "run", "--source", "opencv", "--key", "k",
-                          "--spool", str(tmp_path / "other")], capture_output=True, text=True, timeout=120)
+                          "--spool", str(tmp_path / "other")], capture_output=True, text=True, timeout=120, check=False)
     assert bad.returncode == 2 and "--device POS=" in bad.stderr

@@ -103,7 +103,7 @@ def test_missing_arguments_exit_2():
 def test_console_script_runs():
     """The installed entry point, not just the Typer object."""
     exe = Path(sys.executable).with_name("wheelarch")
-    res = subprocess.run([str(exe), "measure", "--help"], capture_output=True, text=True, timeout=60)
+    res = subprocess.run([str(exe), "measure", "--help"], capture_output=True, text=True, timeout=60, check=False)
     assert res.returncode == 0 and "--vehicle-model" in res.stdout
 
 

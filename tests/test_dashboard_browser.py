@@ -74,7 +74,7 @@ def test_live_view_updates_when_a_car_is_stored(chromium, api_server, service_se
     try:
         data, files = car_form(twin_car, vin="WTWINBROWSER0001")
         # the RR camera saw nothing (a black frame): that wheel is rejected with a reason, the others measured
-        ok, black = cv2.imencode(".png", np.zeros((1536, 2048), np.uint8))
+        _ok, black = cv2.imencode(".png", np.zeros((1536, 2048), np.uint8))
         files = [f for f in files if f[0] != "RR"] + [("RR", ("black.png", black.tobytes(), "image/png"))]
         posted = httpx.post(f"{api_server}/api/v1/inspections", data=data, files=files,
                             headers=bearer(tokens["station"]), timeout=60).json()

@@ -74,7 +74,7 @@ def test_the_band_and_the_mud_flap_are_drawn_where_the_car_has_them():
     camera = STATION.cameras["FL"]
     car = next(c for c in (sample_car(model, "FL", camera, "cladding", np.random.default_rng(s)) for s in range(40))
                if c.mud_flap is not None)
-    front, rear, bottom = car.mud_flap
+    front, _rear, bottom = car.mud_flap
     points = np.array([[car.hub_x, car.lip_plane_y, car.arch_height_mm + 0.5 * car.cladding_mm],
                        [front - 2.0, car.lip_plane_y, bottom + 20.0]])  # in the opening, behind the tyre
     ids = surface_ids(camera, car, camera.project(points))

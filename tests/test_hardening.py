@@ -101,7 +101,7 @@ def test_users_are_disabled_enabled_deleted_and_sessions_ended_all_audited(clien
                                                  "role": "engineer"}, headers=admin)
     assert created.status_code == 201, created.text
     uid = created.json()["id"]
-    login = lambda: client.post("/api/v1/auth/login", json={"username": "leaver-1", "password": "leaver-secret-77"})  # noqa: E731
+    login = lambda: client.post("/api/v1/auth/login", json={"username": "leaver-1", "password": "leaver-secret-77"})
     first, second = login().json()["token"], login().json()["token"]
     sessions = client.get("/api/v1/sessions", params={"user_id": uid}, headers=admin).json()["items"]
     assert len(sessions) == 2 and {s["username"] for s in sessions} == {"leaver-1"}
@@ -186,7 +186,7 @@ def test_the_api_docs_come_from_this_server_without_inline_scripts(client):
     for page in ("/docs", "/redoc"):
         html = client.get(page).text
         assert "cdn" not in html.lower() and "https://" not in html
-        scripts = re.findall(r"<script([^>]*)>(.*?)</script>", html, re.S)
+        scripts = re.findall(r"<script([^>]*)>(.*?)</script>", html, re.DOTALL)
         assert scripts and all('src="/' in attrs and not body.strip() for attrs, body in scripts), page
         for src in re.findall(r'(?:src|href)="(/[^"]+)"', html):
             assert client.get(src).status_code == 200, src
@@ -250,7 +250,7 @@ def test_a_stored_frame_is_decoded_without_the_second_whole_file_check(monkeypat
     import cv2
     import numpy as np
 
-    import wheelarch.files as files
+    from wheelarch import files
 
     image = (np.arange(64 * 48, dtype=np.uint8).reshape(48, 64) * 7)
     png = cv2.imencode(".png", image)[1].tobytes()

@@ -41,7 +41,7 @@ def test_the_memory_class_is_refused_without_decoding_what_is_not_a_camera_frame
                                                                               monkeypatch):
     """Frames of another size are refused from their header, never decoded; a frame too long for
     the camera is refused unread; the frames that are decoded are decoded one at a time."""
-    import wheelarch.files as files
+    from wheelarch import files
 
     decoded, live = [], [0]
     real_imdecode = files.cv2.imdecode
@@ -124,7 +124,7 @@ def json_text(doc) -> str:
 
 def test_a_frame_the_api_takes_but_the_pipeline_cannot_measure_is_stored_as_a_rejection(
         client, tokens, twin_car, service_app, service_settings, monkeypatch):
-    import workers.tasks as tasks
+    from workers import tasks
     from backend.storage import FrameStore
 
     data, files = car_form(twin_car, vin="WHOSTILEWORKER01")

@@ -103,7 +103,7 @@ def test_bad_arguments_exit_2_with_the_field_named_and_nothing_written(master_fr
 
 
 def test_no_measurable_image_exits_2(master_frame, tmp_path):
-    folder, line = master_frame
+    folder, _line = master_frame
     black = tmp_path / "black.png"
     cv2.imwrite(str(black), np.zeros((1536, 2048), np.uint8))
     out = tmp_path / "station2.json"

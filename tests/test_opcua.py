@@ -170,7 +170,7 @@ def test_trigger_result_ready_get_result_by_id_and_acknowledge(opcua_stack):
             "arch_height_mm": wheel["arch_height_mm"], "uncertainty_mm": wheel["uncertainty_mm"],
             "verdict": wheel["verdict"]}
     assert result.ResultId.Id == got.result_id and result.ExternalRecipeId.Id == "A"
-    assert [v.Value for v in result.ResultContent][0] == stored["verdict"]
+    assert next(v.Value for v in result.ResultContent) == stored["verdict"]
 
 
 def test_security_modes_users_and_roles(opcua_stack):

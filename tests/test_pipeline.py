@@ -108,7 +108,7 @@ def test_wrong_frame_size(measured):
 
 def test_several_frames_of_one_wheel_combine(measured):
     results, prepared = measured
-    line, image, single = results[1]
+    line, image, _single = results[1]
     noisy = np.clip(image.astype(np.int16) + np.random.default_rng(0).integers(-2, 3, image.shape), 0, 255).astype(np.uint8)
     combined, per_frame = measure_wheel(
         [image, noisy, np.zeros_like(image)], prepared[line["camera"]], MODELS[line["model"]], line["camera"]

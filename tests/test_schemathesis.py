@@ -62,11 +62,11 @@ def test_no_request_gets_a_server_error(fuzzed_app):
             def fuzz(case):
                 calls[0] += 1
                 try:
-                    response = case.call(headers=headers)
-                except Exception as exc:  # the test client re-raises what the app did not handle (a 500)
+                    response = case.call(headers=headers)  # fuzz() runs in this iteration  # noqa: B023
+                except Exception as exc:  # the test client re-raises what the app did not handle (a 500)  # noqa: BLE001
                     server_errors.append(f"{case.method} {case.formatted_path}: {exc.__class__.__name__}: {exc}"[:400])
                     return
-                statuses.append(response.status_code)
+                statuses.append(response.status_code)  # noqa: B023
                 if response.status_code >= 500:
                     server_errors.append(f"{case.method} {case.formatted_path} -> {response.status_code}: "
                                          f"{response.text[:200]}")

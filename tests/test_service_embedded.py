@@ -21,7 +21,7 @@ def test_embedded_service_measures_the_line_cars_and_stops_cleanly(tmp_path):
     port = free_port()
     data_dir = tmp_path / "data"
     env = {k: v for k, v in os.environ.items() if not k.startswith("WHEELARCH_") or k == "WHEELARCH_CACHE_DIR"}
-    log = open(tmp_path / "embedded.log", "wb")
+    log = open(tmp_path / "embedded.log", "wb")  # the child's log, closed in finally  # noqa: SIM115
     proc = subprocess.Popen([sys.executable, "-m", "wheelarch.cli", "serve", "--embedded", "--port", str(port),
                              "--data-dir", str(data_dir), "--jph", "1800"],
                             cwd=REPO, env=env, stdout=log, stderr=subprocess.STDOUT)
@@ -49,6 +49,7 @@ def test_embedded_service_measures_the_line_cars_and_stops_cleanly(tmp_path):
     finally:
         proc.send_signal(signal.SIGINT)
         rc = proc.wait(timeout=90)
+        log.close()
     output = (tmp_path / "embedded.log").read_text(errors="replace")
     assert rc == 0, output[-3000:]
     assert f"http://127.0.0.1:{port}" in output and creds["admin"]["password"] in output

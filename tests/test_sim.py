@@ -110,7 +110,7 @@ def test_truth_matches_projection(position):
 
 
 def test_heights_vary_around_nominal_and_printing_the_nominal_fails():
-    for code, model in MODELS.items():
+    for model in MODELS.values():
         for position in ("FL", "RL"):
             camera = STATION.cameras[position]
             rng = np.random.default_rng(11)
@@ -171,7 +171,7 @@ def _edge_offsets(profile_fn, positions, edge_at):
     for pos in positions:
         values, blurred = profile_fn(pos)
         e = edge_at(pos)
-        i = int(round(e))
+        i = round(e)
         high, low = values[i - 5:i - 2].mean(), values[i + 3:i + 6].mean()
         p = (values - low) / (high - low)
         area.append(i - 3 - 0.5 + p[i - 3:i + 4].sum() - e)
@@ -323,7 +323,7 @@ def test_yolo_box_contains_the_projected_rim():
 def test_render_set_is_deterministic_and_cached(tmp_path, monkeypatch):
     monkeypatch.setenv("WHEELARCH_CACHE_DIR", str(tmp_path / "cache"))
     small = scaled_station(0.2)
-    args = dict(station=small, cameras=["FR"], models={"F": MODELS["F"]}, image_format="jpg")
+    args = {"station": small, "cameras": ["FR"], "models": {"F": MODELS["F"]}, "image_format": "jpg"}
     first = render_set("lab", 2, seed=5, **args)
     assert first.parent.parent == tmp_path / "cache"
     assert (first.parent / ".done").exists()

@@ -31,7 +31,8 @@ def close(value, reference, digits):
 
 @pytest.fixture(scope="module")
 def rings():
-    rows = list(csv.DictReader(open(DATA / "pistonrings.csv")))
+    with open(DATA / "pistonrings.csv", newline="") as fh:
+        rows = list(csv.DictReader(fh))
     return {"diameter": np.array([float(r["diameter"]) for r in rows]),
             "sample": np.array([int(r["sample"]) for r in rows]),
             "index": np.array([int(r["index"]) for r in rows]),

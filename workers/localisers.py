@@ -58,7 +58,7 @@ def _load_one(path: str | Path):
         raise InputFileError(f"{path}: cannot read the detector model ({exc})") from None
     try:
         return HubDetector.from_bytes(data)
-    except Exception as exc:  # onnxruntime raises its own exception types for a broken model
+    except Exception as exc:  # onnxruntime raises its own exception types for a broken model  # noqa: BLE001
         raise InputFileError(f"{path}: not a usable ONNX detector model ({exc.__class__.__name__})") from None
 
 

@@ -230,7 +230,7 @@ def start_sweeper(**_) -> None:
         while True:
             try:
                 sweep_lost_messages(session_factory, settings)
-            except Exception as exc:  # the database or broker away: try again next round
+            except Exception as exc:  # the database or broker away: try again next round  # noqa: BLE001
                 logging.getLogger(__name__).warning("sweep failed: %s: %s", exc.__class__.__name__, exc)
             engine.dispose()  # no connection held between sweeps, so none is inherited by a forked child
             time.sleep(settings.sweep_interval_s)

@@ -30,12 +30,12 @@ def readyz(request: Request):
         with state.sessions() as db:
             db.execute(text("SELECT 1"))
         checks["database"] = "ok"
-    except Exception as exc:
+    except Exception as exc:  # any failure means not ready  # noqa: BLE001
         checks["database"] = f"error: {exc.__class__.__name__}"
     try:
         queue_depths(state.celery, state.settings)
         checks["broker"] = "ok"
-    except Exception as exc:
+    except Exception as exc:  # any failure means not ready  # noqa: BLE001
         checks["broker"] = f"error: {exc.__class__.__name__}"
     ready = all(v == "ok" for v in checks.values())
     return JSONResponse({"status": "ready" if ready else "not_ready", "checks": checks}, status_code=200 if ready else 503)
@@ -52,7 +52,7 @@ class ServiceCollector:
         try:
             for queue, n in queue_depths(self.state.celery, self.state.settings).items():
                 depth.add_metric([queue], n)
-        except Exception:
+        except Exception:  # noqa: BLE001, S110
             pass  # broker down: /readyz says so; the other metrics still come
         yield depth
         with self.state.sessions() as db:

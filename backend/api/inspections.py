@@ -81,7 +81,7 @@ async def submit_inspection(
                 # new, or an earlier try whose publish failed: (re)queue; the task is idempotent
                 try:
                     send_measure(state.celery, state.settings, insp.id)
-                except Exception as exc:  # broker down: the inspection is stored, a retry queues it
+                except Exception as exc:  # broker down: the inspection is stored, a retry queues it  # noqa: BLE001
                     raise APIError(503, "broker_unavailable", f"stored as {insp.id} but not queued: {exc}") from None
                 mark_enqueued(db, insp)
             return insp.id, insp.status, created
@@ -201,7 +201,7 @@ def annotated_frame(
         canvas = cv2.resize(canvas, (width, round(canvas.shape[0] * width / canvas.shape[1])),
                             interpolation=cv2.INTER_AREA)
     ext, media = (".png", "image/png") if format == "png" else (".jpg", "image/jpeg")
-    ok, buf = cv2.imencode(ext, canvas)
+    _ok, buf = cv2.imencode(ext, canvas)
     return Response(buf.tobytes(), media_type=media)
 
 

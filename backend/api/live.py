@@ -106,7 +106,7 @@ class EventFeed:
                 top = max(self.delivered, default=self.position)
                 ids = await run_in_threadpool(new_event_ids, self.sessions, top, sorted(self.holes))
                 events = await run_in_threadpool(read_events, self.sessions, None, ids) if ids else []
-            except Exception:  # the database briefly away: listeners keep their connections, polling goes on
+            except Exception:  # the database briefly away: listeners keep their connections, polling goes on  # noqa: BLE001
                 await asyncio.sleep(1.0)
                 continue
             self._hand_out(events)

@@ -165,13 +165,13 @@ class Agent:
 
 def trigger_from_json(doc: dict) -> Trigger:
     if not isinstance(doc, dict):
-        raise ValueError("the body must be a JSON object")
+        raise ValueError("the body must be a JSON object")  # the caller answers ValueError with a 422  # noqa: TRY004
     for name in ("vin", "model"):
         if not isinstance(doc.get(name), str) or not doc[name].strip():
             raise ValueError(f"'{name}' (a non-empty string) is required")
     twin = doc.get("twin") or {}
     if not isinstance(twin, dict):
-        raise ValueError("'twin' must be an object")
+        raise ValueError("'twin' must be an object")  # a 422 too  # noqa: TRY004
     return Trigger(doc["vin"].strip(), doc["model"].strip(), doc.get("operator"), doc.get("shift"), twin)
 
 

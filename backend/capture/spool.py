@@ -56,7 +56,7 @@ class Spool:
         self.queue, self.rejected, self.tmp = self.root / "queue", self.root / "rejected", self.root / ".tmp"
         for d in (self.queue, self.rejected, self.tmp):
             d.mkdir(parents=True, exist_ok=True)
-        self._lock = open(self.root / "agent.lock", "w")
+        self._lock = open(self.root / "agent.lock", "w")  # held (flocked) while the spool is open  # noqa: SIM115
         try:
             fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:

@@ -35,7 +35,7 @@ async def run_plc_line(service_url: str, station_key: str, read_key: str, admin_
         await plc.connect()
         while (await plc.state())[0] != "Operational":
             await asyncio.sleep(0.2)
-        for code, _ in {c: None for c, _ in camera.cars()}.items():
+        for code in dict.fromkeys(c for c, _ in camera.cars()):
             await plc.prepare(code)
         for n in range(cars):
             started = time.monotonic()

@@ -99,7 +99,7 @@ class Plc:
         return value.State.name.split("_")[0]
 
     async def prepare(self, code: str) -> str:
-        internal, completed, _ = await self.call(self.recipes, "PrepareRecipe", ua.RecipeIdExternalDataType(Id=code),
+        internal, _completed, _ = await self.call(self.recipes, "PrepareRecipe", ua.RecipeIdExternalDataType(Id=code),
                                                  ua.RecipeIdInternalDataType(Id=""))
         return internal.Id
 

@@ -78,12 +78,12 @@ class MethodRoles(PermissionRuleset):
     nobody writes or changes the address space."""
 
     _CALL = ua.NodeId(ua.ObjectIds.CallRequest_Encoding_DefaultBinary)
-    _NEVER = {ua.NodeId(i) for i in (ua.ObjectIds.WriteRequest_Encoding_DefaultBinary,
-                                     ua.ObjectIds.AddNodesRequest_Encoding_DefaultBinary,
-                                     ua.ObjectIds.DeleteNodesRequest_Encoding_DefaultBinary,
-                                     ua.ObjectIds.AddReferencesRequest_Encoding_DefaultBinary,
-                                     ua.ObjectIds.DeleteReferencesRequest_Encoding_DefaultBinary,
-                                     ua.ObjectIds.HistoryUpdateRequest_Encoding_DefaultBinary)}
+    _NEVER = frozenset(ua.NodeId(i) for i in (ua.ObjectIds.WriteRequest_Encoding_DefaultBinary,
+                                               ua.ObjectIds.AddNodesRequest_Encoding_DefaultBinary,
+                                               ua.ObjectIds.DeleteNodesRequest_Encoding_DefaultBinary,
+                                               ua.ObjectIds.AddReferencesRequest_Encoding_DefaultBinary,
+                                               ua.ObjectIds.DeleteReferencesRequest_Encoding_DefaultBinary,
+                                               ua.ObjectIds.HistoryUpdateRequest_Encoding_DefaultBinary))
 
     def __init__(self):
         self.method_names: dict[ua.NodeId, str] = {}
@@ -472,7 +472,7 @@ class VisionServer:
 
 
 def _time(text: str | None) -> datetime | None:
-    return None if text is None else datetime.fromisoformat(text.replace("Z", "+00:00"))
+    return None if text is None else datetime.fromisoformat(text)
 
 
 async def start_station(config: OpcUaConfig, source, station_key: str, read_key: str, spool_dir: Path,

@@ -7,7 +7,7 @@ spectrally for Gaussian integrands; d3(2) agrees with sqrt(2 - 4/pi) to 1e-12). 
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 from numpy.polynomial.legendre import leggauss
@@ -21,7 +21,7 @@ _W_NODES, _W_WEIGHTS = leggauss(96)
 _W_MAX = 16.0  # P(range of 50 normals > 16 sigma) is far below double precision
 
 
-@lru_cache(maxsize=None)
+@cache
 def _range_moments(n: int) -> tuple[float, float]:
     if n < 2:
         raise ValueError(f"a range needs at least 2 values, got subgroup size {n}")

@@ -88,7 +88,7 @@ def gage_rr_anova(data, tolerance: float | None = None, pool_alpha: float = 0.05
            "variance": var, "sd": sd,
            "percent_contribution": {k: 100 * v / var["total"] for k, v in var.items()},
            "percent_study_var": {k: 100 * s / sd["total"] for k, s in sd.items()},
-           "ndc": int(math.floor(math.sqrt(2) * sd["part"] / sd["gage_rr"])) if sd["gage_rr"] > 0 else None}
+           "ndc": math.floor(math.sqrt(2) * sd["part"] / sd["gage_rr"]) if sd["gage_rr"] > 0 else None}
     if tolerance:
         out["percent_tolerance"] = {k: 100 * 6 * s / tolerance for k, s in sd.items()}
     return out

@@ -17,7 +17,7 @@ from __future__ import annotations
 import copy
 import math
 from dataclasses import dataclass, field
-from typing import Callable, Iterable
+from collections.abc import Callable, Iterable
 
 import cv2
 import numpy as np
@@ -99,12 +99,18 @@ class Detection:
     points: np.ndarray  # (N, 2) measured image points (circles: grey-level centroids)
     radius_mm: np.ndarray | None = None  # circles: each dot's radius on the board
 
+    def radii(self) -> np.ndarray:
+        """The dots' radii on the board, which a circle board's detection has."""
+        if self.radius_mm is None:
+            raise CalibrationError("a chessboard's corners have no radius: no circle-centre bias to correct")
+        return self.radius_mm
+
 
 def _blob_detector(grey: np.ndarray | None = None) -> cv2.SimpleBlobDetector:
     """Dark round blobs. With an image, the thresholds stay below Otsu's level between the dots and
     the sheet: at levels near the sheet's white its noise joins the dots into blobs whose
     centres, averaged in, pull a dot's centre off by tens of pixels."""
-    params = cv2.SimpleBlobDetector_Params()
+    params = cv2.SimpleBlobDetector_Params()  # type: ignore[attr-defined]  # OpenCV's stubs lack it
     if grey is not None:
         otsu, _ = cv2.threshold(grey, 0, 255, cv2.THRESH_BINARY + cv2.THRESH_OTSU)
         params.minThreshold = float(max(5.0, 0.4 * otsu))
@@ -113,7 +119,7 @@ def _blob_detector(grey: np.ndarray | None = None) -> cv2.SimpleBlobDetector:
     params.minArea = 10.0
     params.maxArea = 1e6  # station boards close to the lens make big dots
     params.minDistBetweenBlobs = 5.0
-    return cv2.SimpleBlobDetector_create(params)
+    return cv2.SimpleBlobDetector_create(params)  # type: ignore[attr-defined]  # as above
 
 
 def _orient_symmetric(points: np.ndarray, board: BoardSpec) -> np.ndarray:
@@ -164,7 +170,7 @@ def _find_large_grid(grey: np.ndarray, board: BoardSpec, flags: int) -> np.ndarr
     blob_xy = np.array([b.pt for b, size in zip(blobs, sizes) if 0.5 * median <= size <= 2.0 * median])
     drawing = np.full(grey.shape, 255, np.uint8)
     for x, y in blob_xy:
-        cv2.circle(drawing, (int(round(x * 16)), int(round(y * 16))), int(round(median * 0.35 * 16)), 0, -1,
+        cv2.circle(drawing, (round(x * 16), round(y * 16)), round(median * 0.35 * 16), 0, -1,
                    cv2.LINE_AA, shift=4)
     found, centres = cv2.findCirclesGrid(drawing, board.pattern_size, flags=flags, blobDetector=_blob_detector())
     if not found:
@@ -207,7 +213,7 @@ def _dot_extent(patch: np.ndarray, uu: np.ndarray, vv: np.ndarray, centre: np.nd
     if white - dark <= 0:
         return 0.0, np.zeros(patch.shape, bool)
     binary = (patch < 0.5 * (white + dark)).astype(np.uint8)
-    count, labels = cv2.connectedComponents(binary, connectivity=8)
+    _count, labels = cv2.connectedComponents(binary, connectivity=8)
     seeds = np.where(binary > 0, r, np.inf)
     own = labels.flat[int(np.argmin(seeds))] if np.isfinite(seeds.min()) else 0
     if own == 0:
@@ -233,10 +239,10 @@ def _refine_centroids(grey: np.ndarray, centres: np.ndarray, board: BoardSpec, i
     points = centres.copy()
     radius_ratio = np.empty(len(points))
     for i, (centre, space) in enumerate(zip(centres, spacing)):
-        half = int(math.ceil(0.9 * space)) + 1
-        u0, v0 = int(round(centre[0])), int(round(centre[1]))
+        half = math.ceil(0.9 * space) + 1
+        u0, v0 = round(centre[0]), round(centre[1])
         if u0 - half < 0 or v0 - half < 0 or u0 + half >= w or v0 + half >= h:
-            half = int(math.ceil(0.5 * space)) + 1  # an ordinary dot near the image edge still fits
+            half = math.ceil(0.5 * space) + 1  # an ordinary dot near the image edge still fits
             if u0 - half < 0 or v0 - half < 0 or u0 + half >= w or v0 + half >= h:
                 points[i] = np.nan
                 radius_ratio[i] = np.nan
@@ -426,8 +432,8 @@ def calibrate_intrinsics(views: list[tuple[str, np.ndarray]], board: BoardSpec, 
     for k, (name, image) in enumerate(views):
         report(0.6 * k / len(views), f"detecting the board in {name}")
         if (image.shape[1], image.shape[0]) != image_size:
-            rejected.append((name, f"image_size_mismatch: {image.shape[1]}x{image.shape[0]}, "
-                                   f"the first view is {image_size[0]}x{image_size[1]}"))
+            rejected.append((name, (f"image_size_mismatch: {image.shape[1]}x{image.shape[0]}, "
+                                   f"the first view is {image_size[0]}x{image_size[1]}")))
             continue
         det = detect_board(image, board)
         if det is None:
@@ -448,8 +454,8 @@ def calibrate_intrinsics(views: list[tuple[str, np.ndarray]], board: BoardSpec, 
         worst = int(np.argmax(per_view))
         limit = max(OUTLIER_VIEW_FACTOR * median, max_rms_px)
         if per_view[worst] > limit and len(detections) > MIN_VIEWS:
-            rejected.append((detections[worst][0], f"view_rms_outlier: {per_view[worst]:.3f} px, over "
-                                                   f"{OUTLIER_VIEW_FACTOR:g} x the median view ({median:.3f} px)"))
+            rejected.append((detections[worst][0], (f"view_rms_outlier: {per_view[worst]:.3f} px, over "
+                                                   f"{OUTLIER_VIEW_FACTOR:g} x the median view ({median:.3f} px)")))
             del detections[worst]
             continue
         break
@@ -462,7 +468,7 @@ def calibrate_intrinsics(views: list[tuple[str, np.ndarray]], board: BoardSpec, 
     if is_circles and refine == "corrected":
         for it in range(BIAS_ITERATIONS):
             report(0.7 + 0.25 * it / BIAS_ITERATIONS, f"perspective bias correction, pass {it + 1}")
-            observed = [d.points - circle_centre_bias(obj, d.radius_mm, r, t, K, dist)
+            observed = [d.points - circle_centre_bias(obj, d.radii(), r, t, K, dist)
                         for (_, d), r, t in zip(detections, rvecs, tvecs)]
             rms, K, dist, rvecs, tvecs, std, per_view = _calibrate(obj, observed, image_size)
 
@@ -534,7 +540,7 @@ def calibrate_extrinsics(image: np.ndarray, board: BoardSpec, K: np.ndarray, dis
     for _ in range(passes + 1):
         rvec, tvec = cv2.solvePnPRefineLM(obj, points, K, dist, rvec, tvec)
         if passes:
-            points = det.points - circle_centre_bias(obj, det.radius_mm, rvec, tvec, K, dist)
+            points = det.points - circle_centre_bias(obj, det.radii(), rvec, tvec, K, dist)
     rvec, tvec = cv2.solvePnPRefineLM(obj, points, K, dist, rvec, tvec)
     R_board = cv2.Rodrigues(rvec)[0]
     # X_cam = R_board X_board + tvec and X_board = board_R^T (X_world - board_t)
@@ -655,8 +661,9 @@ def calibrated_camera(intrinsics: IntrinsicsResult, extrinsics: ExtrinsicsResult
     """A station camera from the results; what is not given is kept from `base`."""
     if extrinsics is None and base is None:
         raise CalibrationError("a camera needs extrinsics, or an existing camera to keep them from")
-    return Camera(image_size=intrinsics.image_size, K=intrinsics.K, dist=intrinsics.dist,
-                  R=extrinsics.R if extrinsics else base.R, t=extrinsics.t if extrinsics else base.t,
+    pose = extrinsics if extrinsics is not None else base
+    assert pose is not None  # refused above
+    return Camera(image_size=intrinsics.image_size, K=intrinsics.K, dist=intrinsics.dist, R=pose.R, t=pose.t,
                   correction_k1=correction.k1 if correction else (base.correction_k1 if base else 1.0),
                   correction_b=correction.b if correction else (base.correction_b if base else 0.0))
 

@@ -30,11 +30,12 @@ def _text(img, text: str, xy, scale: float = 0.5, colour=BLACK) -> None:
 class _Axes:
     """A plot area mapping data (x, y) to canvas pixels, with a frame, ticks and labels."""
 
-    def __init__(self, img, x_range, y_range, title: str, x_label: str, y_label: str, box=None):
+    def __init__(self, img, x_range, y_range, title: str, x_label: str, y_label: str,
+                 box: tuple[int, int, int, int] | None = None):
         self.img = img
         h, w = img.shape[:2]
         left, top, right, bottom = MARGIN
-        self.x0, self.y0, self.x1, self.y1 = box or (left, top, w - right, h - bottom)
+        self.x0, self.y0, self.x1, self.y1 = box or (left, top, int(w) - right, int(h) - bottom)
         self.xr = _padded(x_range)
         self.yr = _padded(y_range)
         cv2.rectangle(img, (self.x0, self.y0), (self.x1, self.y1), BLACK, 1)
@@ -54,7 +55,7 @@ class _Axes:
     def map(self, x, y) -> tuple[int, int]:
         u = self.x0 + (x - self.xr[0]) / (self.xr[1] - self.xr[0]) * (self.x1 - self.x0)
         v = self.y1 - (y - self.yr[0]) / (self.yr[1] - self.yr[0]) * (self.y1 - self.y0)
-        return int(round(u)), int(round(v))
+        return round(u), round(v)
 
     def hline(self, y, colour, label: str) -> None:
         _, v = self.map(self.xr[0], y)
@@ -104,7 +105,7 @@ def residual_vector_plot(image_size, points: list[np.ndarray], residuals: list[n
     """The image area with each feature's residual drawn as a magnified vector from its position."""
     w, h = image_size
     scale = VECTOR_CANVAS_WIDTH / w
-    img = _canvas((VECTOR_CANVAS_WIDTH, int(round(h * scale)) + 40))
+    img = _canvas((VECTOR_CANVAS_WIDTH, round(h * scale) + 40))
     cv2.rectangle(img, (0, 40), (img.shape[1] - 1, img.shape[0] - 1), GREY, 1)
     all_res = np.concatenate(residuals) if residuals else np.zeros((0, 2))
     magnitude = np.linalg.norm(all_res, axis=1)
@@ -112,8 +113,8 @@ def residual_vector_plot(image_size, points: list[np.ndarray], residuals: list[n
     gain = VECTOR_LENGTH_PX / p95 if p95 > 0 else 1.0
     for pts, res in zip(points, residuals):
         for (u, v), (du, dv) in zip(pts * scale, res):
-            start = (int(round(u)), int(round(v)) + 40)
-            end = (int(round(u + du * gain)), int(round(v + dv * gain)) + 40)
+            start = (round(u), round(v) + 40)
+            end = (round(u + du * gain), round(v + dv * gain) + 40)
             cv2.circle(img, start, 2, GREY, -1)
             cv2.arrowedLine(img, start, end, BLUE, 1, cv2.LINE_AA, tipLength=0.25)
     _text(img, f"{title}: residuals x{gain * scale:.0f} (95th percentile {p95:.3f} px drawn "
@@ -125,7 +126,7 @@ def coverage_plot(res: IntrinsicsResult) -> np.ndarray:
     """Each accepted view's board outline over the image; darker where more views overlap."""
     w, h = res.image_size
     scale = VECTOR_CANVAS_WIDTH / w
-    height = int(round(h * scale))
+    height = round(h * scale)
     count = np.zeros((height, VECTOR_CANVAS_WIDTH), np.float32)
     hulls = [cv2.convexHull((view.points * scale).astype(np.float32)) for view in res.views]
     for hull in hulls:
@@ -168,8 +169,8 @@ def correction_plot(res: SeriesCorrection) -> np.ndarray:
     panels = (
         (res.residuals_before_mm, f"before: H_raw - H_true, max {fit.before_max_mm:.3f} mm, SD {fit.before_sd_mm:.3f} mm",
          (MARGIN[0], 40, PLOT_SIZE[0] - MARGIN[2], half - 60)),
-        (res.residuals_after_mm, f"after k1 = {fit.k1:.6f}, b = {fit.b:+.3f} mm: max {fit.after_max_mm:.3f} mm, "
-                                 f"SD {fit.after_sd_mm:.3f} mm ({len(fit.outliers)} outliers)",
+        (res.residuals_after_mm, (f"after k1 = {fit.k1:.6f}, b = {fit.b:+.3f} mm: max {fit.after_max_mm:.3f} mm, "
+                                 f"SD {fit.after_sd_mm:.3f} mm ({len(fit.outliers)} outliers)"),
          (MARGIN[0], half + 40, PLOT_SIZE[0] - MARGIN[2], img.shape[0] - 60)),
     )
     for residual, title, box in panels:

@@ -140,13 +140,13 @@ def decode(heatmap: np.ndarray, boxes: np.ndarray, min_peak: float = PEAK_SCORE)
         weight = weight * (box_iou(peak_box, cand)[0] > 0.6)
         out_boxes.append((cand * weight[:, None]).sum(axis=0) / weight.sum())
         out_scores.append(float(heatmap[:, r0:r1, c0:c1].max(axis=(1, 2)).mean()))
-    out_boxes, out_scores = np.array(out_boxes).reshape(-1, 4), np.array(out_scores)
-    found = out_scores >= min_peak
-    out_boxes, out_scores = out_boxes[found], out_scores[found]
-    if not len(out_boxes):
+    box_array, score_array = np.array(out_boxes).reshape(-1, 4), np.array(out_scores)
+    found = score_array >= min_peak
+    box_array, score_array = box_array[found], score_array[found]
+    if not len(box_array):
         return np.zeros((0, 4)), np.zeros(0)
-    keep = nms(out_boxes, out_scores)
-    return out_boxes[keep], out_scores[keep]
+    keep = nms(box_array, score_array)
+    return box_array[keep], score_array[keep]
 
 
 class HubDetector:
@@ -162,7 +162,7 @@ class HubDetector:
         self.box_offsets = np.asarray(box_offsets, np.float64).reshape(4)
 
     @classmethod
-    def from_bytes(cls, model: bytes) -> "HubDetector":
+    def from_bytes(cls, model: bytes) -> HubDetector:
         import onnxruntime as ort
 
         options = ort.SessionOptions()

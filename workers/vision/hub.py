@@ -126,7 +126,7 @@ class ClassicalHubLocaliser:
             vc = np.rint(cols + sign * radii * ux).astype(np.intp).ravel()
             vr = np.rint(rows + sign * radii * uy).astype(np.intp).ravel()
             inside = (vc >= 0) & (vc < w) & (vr >= 0) & (vr < h)
-            acc = np.bincount(vr[inside] * w + vc[inside], minlength=h * w).astype(np.float32)
+            acc: np.ndarray = np.bincount(vr[inside] * w + vc[inside], minlength=h * w).astype(np.float32)
             acc = cv2.GaussianBlur(acc.reshape(h, w), (0, 0), 2.0)
             acc = np.where(allowed, acc, 0)
             peak = int(np.argmax(acc))
@@ -135,6 +135,7 @@ class ClassicalHubLocaliser:
                 best = (score, acc, peak)
             if score >= 8.0:
                 break
+        assert best is not None  # both polarities were voted
         score, acc, peak = best
         pr, pc = divmod(peak, w)
         if score < 4.0:
@@ -145,7 +146,7 @@ class ClassicalHubLocaliser:
         rr, cc = np.mgrid[r0:r1, c0:c1]
         pr_f = float((patch * rr).sum() / patch.sum())
         pc_f = float((patch * cc).sum() / patch.sum())
-        cx, cz = view.grid_to_plane(pc_f, pr_f)
+        cx, cz = view.grid_to_plane(np.array(pc_f), np.array(pr_f))
         return HubEstimate(
             centre_x_mm=float(cx),
             centre_z_mm=float(cz),

@@ -186,7 +186,7 @@ def find_lip(
         raise Rejected("lip_not_found", "no dark-to-bright step above the wheel well")
     # a step in the well's texture may pass for the lip on the central lines and then not be
     # followed along the lip: the next clear step up is tried, the lowest one's reason kept
-    first_rejection = None
+    first_rejection: Rejected | None = None
     for z_edge in candidates[:MAX_LIP_CANDIDATES]:
         try:
             lip = _lip_from(grey, camera, x_hub, lip_y, zs, central, z_edge, blur_mm, sigma_mm, mm_per_px, blur_px,
@@ -195,6 +195,7 @@ def find_lip(
         except Rejected as exc:
             first_rejection = first_rejection or exc
     else:
+        assert first_rejection is not None  # there was a candidate, and each was rejected
         raise first_rejection
     if cladding_mm:
         def lip_at(z_edge: float) -> LipEdge:
@@ -575,6 +576,7 @@ def _track_by_derivative(grey, camera, xs, x_hub, lip_y, expected, sigma_mm, win
 
 def _track_by_model(grey, camera, xs, x_hub, lip_y, expected, rise: RiseModel, window_mm, coarse=False):
     if rise.edge_hidden:
+        assert rise.band_gap_mm is not None  # a hidden edge is the foot of a band's rise
         window_mm = min(window_mm, 0.4 * rise.band_gap_mm)  # one gap further up fits the model too
     reach = 3.0 * rise.blur_mm + window_mm
     offsets = np.arange(-reach - 1.0, (rise.band_gap_mm or 0.0) + reach + STEP_MM / 2, STEP_MM)
@@ -860,7 +862,7 @@ def _polish_rise(z: np.ndarray, y: np.ndarray, rise: RiseModel) -> RiseModel:
     start = [float(np.min(y)), float(np.ptp(y)), rise.z_edge, rise.blur_mm]
     lower = [-np.inf, -np.inf, rise.z_edge - 1.0, 0.5 * rise.blur_mm]
     upper = [np.inf, np.inf, rise.z_edge + 1.0, 2.0 * rise.blur_mm]
-    if two:
+    if rise.band_gap_mm is not None:
         start += [0.0, rise.band_gap_mm]
         lower += [-np.inf, BAND_MIN_GAP_BLURS * 0.5 * rise.blur_mm]
         upper += [np.inf, 12.0]

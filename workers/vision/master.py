@@ -100,6 +100,7 @@ BAND_AGREEMENT_MM = 3.0  # the master frames' band widths agree within this, or 
 
 
 def _band_width(frame: np.ndarray, camera: Camera, model: VehicleModel, m: Measurement) -> float | None:
+    assert m.hub_center_mm is not None and m.arch_height_raw_mm is not None  # a measured frame's
     lip_y = m.quality["wheel_plane_y_mm"] + camera.outboard_sign * model.lip_offset_mm
     return band_width(to_grey(frame), camera, m.hub_center_mm[0], lip_y, m.arch_height_raw_mm,
                       m.quality["rim_edge_sigma_px"])
@@ -125,14 +126,15 @@ def _master_calibration(measurements: list[Measurement], references: list[float]
                         model: VehicleModel, nominal: float, reference_u_mm: float) -> MasterCalibration:
     """The offset b and its u from the master car's measured frames (made by `camera`, which has
     no offset for this model) and one checked reference height per frame."""
-    offsets = [ref - m.arch_height_mm if m.ok else None for m, ref in zip(measurements, references)]
+    offsets = [ref - m.arch_height_mm if m.arch_height_mm is not None else None
+               for m, ref in zip(measurements, references)]
     # a frame this far from its reference measured another edge (a cladding's top), not the arch
     # a little off: it must not become the model's offset
     far = [d is not None and abs(d) > MAX_OFFSET_MM for d in offsets]
     offsets = [None if f else d for d, f in zip(offsets, far)]
     good = [(d, m) for d, m in zip(offsets, measurements) if d is not None]
     if not good:
-        reasons = sorted({"far_from_reference" if f else m.reason for m, f in zip(measurements, far)})
+        reasons = sorted({"far_from_reference" if f else str(m.reason) for m, f in zip(measurements, far)})
         raise MasterError("no image of the master car could be measured: " + ", ".join(reasons))
     values = np.array([d for d, _ in good])
     n = len(values)
@@ -153,6 +155,7 @@ def _master_calibration(measurements: list[Measurement], references: list[float]
 
 
 def _transfer(camera: Camera, model: VehicleModel, nominal_mm: float, m: Measurement) -> float:
+    assert m.arch_height_raw_mm is not None  # a measured frame's
     lip_px = np.array(m.lip_edge_px)
     lip_y = m.quality["wheel_plane_y_mm"] + camera.outboard_sign * model.lip_offset_mm
     lip_points = camera.intersect_plane_y(lip_px, lip_y)

@@ -177,7 +177,7 @@ def mser_hub_disc(pre: np.ndarray, box: tuple[int, int, int, int], expected_radi
     x0, y0, x1, y1 = box
     roi = np.ascontiguousarray(pre[y0:y1, x0:x1])
     area = roi.shape[0] * roi.shape[1]
-    mser = cv2.MSER_create(delta=MSER_DELTA, min_area=max(int(MSER_MIN_AREA_FRACTION * area), 30),
+    mser = cv2.MSER_create(  # type: ignore[attr-defined]  # OpenCV's stubs lack itdelta=MSER_DELTA, min_area=max(int(MSER_MIN_AREA_FRACTION * area), 30),
                            max_area=int(MSER_MAX_AREA_FRACTION * area))
     regions, boxes = mser.detectRegions(roi)
     mask = np.zeros(roi.shape, np.uint8)
@@ -532,12 +532,12 @@ def measure_wheel_paper(
         results.append(result)
     good = [r for r in results if r.ok]
     if not good:
-        reasons = sorted({r.reason for r in results}) or ["no frames"]
+        reasons = sorted({str(r.reason) for r in results}) or ["no frames"]
         return rejected("no_usable_frame", "frames rejected: " + ", ".join(reasons), method="paper"), results
     sharpest = max(good, key=lambda r: r.quality["laplacian_variance"])
     combined = Measurement(**sharpest.__dict__)
-    combined.arch_height_mm = float(np.mean([r.arch_height_mm for r in good]))
-    combined.arch_height_raw_mm = float(np.mean([r.arch_height_raw_mm for r in good]))
+    combined.arch_height_mm = float(np.mean(np.array([r.arch_height_mm for r in good], float)))
+    combined.arch_height_raw_mm = float(np.mean(np.array([r.arch_height_raw_mm for r in good], float)))
     combined.quality = {**sharpest.quality, "frames_used": float(len(good)),
                         "frames_total": float(len(frames))}
     combined.timings_ms = {"total": float(sum(r.timings_ms.get("total", 0.0) for r in results))}

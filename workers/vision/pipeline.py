@@ -161,7 +161,7 @@ def measure_frame(
         hub_center_px=(float(hub_px[0]), float(hub_px[1])),
         rim_radius_px=float(np.mean(np.linalg.norm(rim_px - hub_px, axis=1))),
         arch_point_px=(float(arch_px[0]), float(arch_px[1])),
-        hub_center_mm=tuple(float(v) for v in hub),
+        hub_center_mm=(float(hub[0]), float(hub[1]), float(hub[2])),
         localiser=localiser_name,
         uncertainty_mm=expanded(components),
         uncertainty_budget=components,
@@ -221,15 +221,15 @@ def measure_wheel(
     results = [measure_frame(f, prepared, model, position, settings) for f in frames]
     good = [r for r in results if r.ok]
     if not good:
-        reasons = sorted({r.reason for r in results})
+        reasons = sorted({str(r.reason) for r in results})
         return rejected("no_usable_frame", "frames rejected: " + ", ".join(reasons)), results
-    heights = np.array([r.arch_height_mm for r in good])
+    heights = np.array([r.arch_height_mm for r in good], float)
     median = float(np.median(heights))
-    agree = [r for r in good if abs(r.arch_height_mm - median) <= 0.3]
+    agree = [r for r, h in zip(good, heights) if abs(h - median) <= 0.3]
     sharpest = min(agree, key=lambda r: r.quality["rim_edge_sigma_px"])
-    combined = Measurement(**{**sharpest.__dict__})
-    combined.arch_height_mm = float(np.mean([r.arch_height_mm for r in agree]))
-    combined.arch_height_raw_mm = float(np.mean([r.arch_height_raw_mm for r in agree]))
+    combined = Measurement(**sharpest.__dict__)
+    combined.arch_height_mm = float(np.mean(np.array([r.arch_height_mm for r in agree], float)))
+    combined.arch_height_raw_mm = float(np.mean(np.array([r.arch_height_raw_mm for r in agree], float)))
     combined.uncertainty_budget = combined_frames([r.uncertainty_budget for r in agree])
     combined.uncertainty_mm = expanded(combined.uncertainty_budget)
     combined.quality = {**sharpest.quality, "frames_used": float(len(agree)), "frames_total": float(len(frames))}

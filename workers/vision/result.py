@@ -66,6 +66,9 @@ class Measurement:
         if not self.ok:
             return {"image": image, "status": "rejected", "reason": self.reason, "detail": self.detail,
                     "method": self.method, "localiser": self.localiser, "timings_ms": _rounded(self.timings_ms, 2)}
+        # an ok measurement has all of them (the pipeline builds it so)
+        assert self.arch_height_mm is not None and self.arch_height_raw_mm is not None
+        assert self.hub_center_px and self.rim_radius_px is not None and self.arch_point_px
         return {
             "image": image,
             "status": "ok",

@@ -104,7 +104,7 @@ def height_from(obs: Observations, inputs: Inputs) -> float:
     centre = -inputs.R.T @ inputs.t  # the camera centre in the world
     rim = obs.rim_rays @ inputs.R  # world directions (R^T applied to row vectors)
     s = -centre[1] / rim[:, 1]  # rays meet the reference plane Y = 0
-    cx, cz, rho = _circle(centre[0] + s * rim[:, 0], centre[2] + s * rim[:, 2])
+    cx, _cz, rho = _circle(centre[0] + s * rim[:, 0], centre[2] + s * rim[:, 2])
     rho *= inputs.rim_radius_scale
     scale = inputs.rim_radius_mm / rho  # the real rim is its image on Y = 0 scaled about the camera centre
     plane_y = centre[1] * (1.0 - scale)
@@ -143,8 +143,8 @@ class Sensitivities:
     hub_x_mm: float  # per mm of the hub's X (the lip's slope at the hub)
     rim_diameter_mm: float
     lip_offset_mm: float
-    rotation_deg: tuple[float, float, float]  # about the camera's x, y, z axes (R' = dR R)
-    translation_mm: tuple[float, float, float]  # per component of t
+    rotation_deg: tuple[float, ...]  # three: about the camera's x, y, z axes (R' = dR R)
+    translation_mm: tuple[float, ...]  # three: per component of t
 
 
 def sensitivities(obs: Observations, base: Inputs, rim_radius_plane_mm: float, of_files: bool = True) -> Sensitivities:
