@@ -27,22 +27,26 @@ def frames(field_set):
     return folder, fl
 
 
-def test_json_lines_in_input_order_and_exit_0(frames):
+def test_json_lines_in_input_order_and_exit_0(frames, tmp_path):
     folder, lines = frames
-    images = [folder / line["image"] for line in lines]
-    model_of = {line["image"]: line["model"] for line in lines}
     first = lines[0]
-    same_model = [folder / line["image"] for line in lines if line["model"] == first["model"]]
-    res = measure(*same_model, "--station", folder / "station.json", "--camera", "FL",
+    image = folder / first["image"]
+    # the same frame under names that sort the other way: the lines must come in the order given
+    later, earlier = tmp_path / "a_later.png", tmp_path / "z_earlier.png"
+    for copy in (later, earlier):
+        copy.write_bytes(image.read_bytes())
+    given = [earlier, image, later]
+    res = measure(*given, "--station", folder / "station.json", "--camera", "FL",
                   "--vehicle-model", folder / "models.json", "--model-code", first["model"], "--json")
     assert res.exit_code == 0, res.output
     out = [json.loads(line) for line in res.stdout.splitlines()]
-    assert [o["image"] for o in out] == [str(p) for p in same_model]
+    assert [o["image"] for o in out] == [str(p) for p in given]
     for o in out:
         assert o["status"] == "ok"
         assert set(o) >= {"arch_height_mm", "hub_center_px", "rim_radius_px", "arch_point_px", "timings_ms"}
         assert "total" in o["timings_ms"]
-    assert images and model_of
+        assert o["arch_height_mm"] == pytest.approx(first["arch_height_mm"], abs=0.3)
+    assert len({o["arch_height_mm"] for o in out}) == 1  # one frame, one height
 
 
 def test_a_rejected_image_gives_exit_1_and_no_height(frames, tmp_path):

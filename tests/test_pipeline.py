@@ -130,10 +130,16 @@ def test_circle_fit_ignores_outliers():
 
 
 def test_prepared_camera_is_reusable_across_models(measured):
-    """Preparation depends on the camera only, so one prepared camera serves every recipe."""
-    station = default_station()
-    prepared = prepare_camera(station.cameras["FL"])
-    assert prepared.view.map_u.dtype == np.float32
+    """Preparation depends on the camera only, so one prepared camera serves every recipe: the
+    fixture measured the three models' frames with one object per camera, and measuring them
+    again, in the other order, gives the same heights."""
+    results, prepared = measured
+    fl = [(line, image, r) for line, image, r in results if line["camera"] == "FL"]
+    assert len({line["model"] for line, _, _ in fl}) == 3
+    for line, _, r in fl:
+        assert r.ok and r.arch_height_mm == pytest.approx(line["arch_height_mm"], abs=0.3)
+    again = [measure_frame(image, prepared["FL"], MODELS[line["model"]], "FL") for line, image, _ in reversed(fl)]
+    assert [r.arch_height_mm for r in reversed(again)] == [r.arch_height_mm for _, _, r in fl]
 
 
 def test_a_wrong_recipe_is_rejected_not_mismeasured(measured):

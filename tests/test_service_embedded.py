@@ -43,6 +43,13 @@ def test_embedded_service_measures_the_line_cars_and_stops_cleanly(tmp_path):
 
         done = wait_for(measured, timeout_s=120, every_s=0.5, what="two measured line cars")
         assert all(len(i["wheels"]) == 4 and i["verdict"] in CAR_VERDICTS for i in done)
+        # the line's cars are the twin's field cars: every wheel measured, near its nominal, with a
+        # stated uncertainty inside the requirement, so the car is decided (not INCOMPLETE)
+        wheels = [w for i in done for w in i["wheels"]]
+        assert all(w["status"] == "ok" for w in wheels), [(w["position"], w["reason"]) for w in wheels]
+        assert all(abs(w["deviation_mm"]) <= w["process_tolerance_mm"] + 20.0 for w in wheels)
+        assert all(0.0 < w["uncertainty_mm"] < w["tolerance_mm"] for w in wheels)
+        assert all(i["verdict"] != "INCOMPLETE" for i in done)
         models = httpx.get(f"{url}/api/v1/vehicle-models", headers=headers).json()["items"]
         assert [m["code"] for m in models] == list("ABCDEFG")
         assert (data_dir / "wheelarch.db").exists() and (data_dir / "broker" / "queue").is_dir()
