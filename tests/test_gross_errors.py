@@ -101,8 +101,8 @@ def test_a_kept_cladding_frame_is_measured_right_or_rejected_never_reported_wron
         assert not result.ok and result.reason == "lip_not_found"
         assert "no band top 20 mm above it and no arch below it" in result.detail
     else:
-        # FR_B: 0.5 grey levels under 9 mg/m3, found on the mean of the top's lines shifted down;
-        # RR_A: the moulded edge's sheen shows the arch plainly
+        # FR_B: 0.55 grey levels under 9 mg/m3, found on the mean of the profiles down the normals
+        # of the band's top, followed round the arch; RR_A: the moulded edge's sheen shows the arch
         error = abs(result.arch_height_mm - line["arch_height_mm"])
         assert result.ok and error <= result.uncertainty_mm < model.tolerance_mm
 
@@ -151,7 +151,10 @@ def test_the_cladding_benchs_gross_errors_are_rejected_or_measured_within_their_
     the arch below (+7.3, -4.8, +1.2 to -1.3), a trapezoid's corner bending the lines' curve
     (+1.4). With the second, which looked for the top along the edge only: the same ramp on all
     lines (+20 to +35, ten frames), and a ripple beside a smeared edge fitted as the step against
-    a smooth background (+4.8, +5.7)."""
+    a smooth background (+4.8, +5.7). With the faint arch looked for round the whole arch: a band
+    placed as if as wide all round where the twin's narrows away from the apex (+1.02), and a step
+    of 0.27 grey levels under a haze, placed high (+1.02); with it placed by a quadratic through 8
+    stretches of the arch, three more (-1.04, -1.05, +1.21)."""
     station = load_station(FRAMES / line["station"])
     model = load_vehicle_models(FRAMES / line["models"])[line["model"]]
     prepared = prepare(station.cameras[line["camera"]], "default")

@@ -67,19 +67,36 @@ MAX_LIP_CANDIDATES = 3  # clear steps tried as the lip, lowest first
 # recipe's width puts them: a moulded band's width holds to a mm or two, the arch's growth
 # outward is not quite vertical at the hub's X, and a recipe's width may be a drawing's
 CLADDING_TOLERANCE_MM, CLADDING_TOLERANCE_SHARE = 6.0, 0.15
-# a band's lower edge found on the mean of the top's lines (_guided_lower_edge) must drop the
-# residual by this many noise variances from the background's slope alone (a t of ~12) and be this
-# many grey levels (fainter ones, 0.3-0.5 on the mean of ~150 lines, were placed 1 mm off on the twin);
-# its place's standard error is from this many bootstrap resamples of the lines
-GUIDED_EVIDENCE, GUIDED_MIN_STEP_DN, GUIDED_BOOTSTRAP = 150.0, 0.5, 24
-GUIDED_LINES, GUIDED_MAX_SE_MM = 160, 0.45  # lines across the top's span; a place less sure than this is no lip
+# an edge along another (_step_along) must drop the residual of a smooth background alone by this
+# many noise variances (a t of ~12) on the lines' mean, and be this many grey levels (a band's
+# lower edge under a dim haze: 0.3-0.9 on the mean of a few hundred mm of arch; 0.27 under 8 mg/m3
+# sat 1.02 mm high, where the true arch's own lines put it 0.65 mm high); its place's standard
+# error is from this many bootstrap resamples of the lines
+GUIDED_EVIDENCE, GUIDED_MIN_STEP_DN, GUIDED_BOOTSTRAP = 150.0, 0.3, 24
+# lines over the hub for whether an edge runs along another (_edge_along); a guided lip's place
+# less sure than this is no lip
+GUIDED_LINES, GUIDED_MAX_SE_MM = 160, 0.45
+# a band's top followed round the arch (_follow_edge): FOLLOW_CHUNK steps of FOLLOW_STEP_MM at a
+# time, each edge found within FOLLOW_WINDOW_MM of the line ahead and at least FOLLOW_MIN_SHARE as
+# strong as over the hub; the line ahead is the chord of the last FOLLOW_TANGENT_MM; a chunk that
+# turns more than FOLLOW_MAX_TURN_RAD is a corner the band's lower edge does not follow alike; no
+# further than FOLLOW_MAX_ARC_MM either way
+FOLLOW_STEP_MM, FOLLOW_CHUNK, FOLLOW_WINDOW_MM, FOLLOW_MIN_SHARE = 1.0, 10, 2.5, 0.3
+FOLLOW_TANGENT_MM, FOLLOW_MAX_TURN_RAD, FOLLOW_MAX_ARC_MM = 15.0, 0.35, 400.0
+BAND_TYRE_CLEARANCE_MM = 15.0  # the lower edge's profiles stay this far outside the tyre's outline
+# the two ways a band's width may run round the arch (_band_lower_edge), where both fit alike, put
+# its lower edge at most this far apart, or the arch is not known well enough to be the lip
+GUIDED_MODEL_DISAGREEMENT_MM = 1.2
+GUIDED_MODEL_EVIDENCE_RATIO = 2.0  # one way's step this many times as evident as the other's stands alone
 DOUBT_MIN_STEP_DN = 0.3  # such an edge below a suspiciously high lip doubts it (the recipe silent on cladding)
 LINE_FOOT_MM = 10.0  # a moulded edge's bright line is at most this high
+FOOT_EVIDENCE_SHARE = 0.25  # and its foot at least this share as clear as its top
 RAW_STEP_SHARE = 0.5  # of a fitted step, the levels 1-3 mm either side must show this much
 GUIDED_HALVES_MM = 1.5  # the two halves of the lines place the edge this close, each clear, or it is no edge along the arch
 # what the lines' scatter does not show of a guided edge's place: the band's width is not quite
-# constant along the arch, and its faint step not quite a blurred step (guided errors on the twin
-# scattered 0.16 mm about a bias of 0.03 where the bootstrap alone said 0.12: 89 % covered)
+# constant along the arch, and its faint step not quite a blurred step (set where guided errors on
+# the twin scattered 0.16 mm about a bias of 0.03 and the bootstrap alone said 0.12; the cladding
+# bench's H +- U holds 98.3 % with the arch looked for round the whole arch)
 GUIDED_MODEL_U_MM = 0.12
 # a band learned from a master car: its top 12-200 mm above the arch (a lip band's top lies lower,
 # within 8 mm), the tones of band and panel (read over BAND_TONE_MM) this far apart in ratio
@@ -203,10 +220,10 @@ def find_lip(
                              level_blur, black)
 
         def guided(top: LipEdge, width_mm: float, tol_mm: float) -> LipEdge | None:
-            return _guided_lower_edge(grey, camera, top, lip_y, width_mm, tol_mm, blur_mm)
+            return _band_lower_edge(grey, camera, top, lip_y, width_mm, tol_mm, blur_mm, sigma_mm, hub_z)
 
         def band_top(edge: LipEdge, width_mm: float, tol_mm: float) -> bool:
-            return _edge_along(grey, camera, edge, lip_y, width_mm, tol_mm, blur_mm, MIN_STEP_DN, place=False) is not None
+            return _edge_along(grey, camera, edge, lip_y, width_mm, tol_mm, blur_mm, MIN_STEP_DN) is not None
 
         lip = _fit_cladding(lip, cladding_mm, nominal_mm, zs, central, d_central, blur_mm, sigma_mm, lip_at, guided,
                             band_top, above_mm=tyre_top + TYRE_TOP_MARGIN_MM)
@@ -227,8 +244,7 @@ def find_lip(
     if cladding_mm is None and off_nominal > SUSPECT_HIGH_MM and lowest_band > MIN_BAND_MM + 2.0:
         half = 0.5 * (lowest_band - MIN_BAND_MM)
         # a doubt, not a height: a fainter edge than a guided lip's is enough
-        lower = _edge_along(grey, camera, lip, lip_y, -(MIN_BAND_MM + half), half, blur_mm, DOUBT_MIN_STEP_DN,
-                            place=False)
+        lower = _edge_along(grey, camera, lip, lip_y, -(MIN_BAND_MM + half), half, blur_mm, DOUBT_MIN_STEP_DN)
         if lower is not None:
             raise Rejected("lip_ambiguous", f"lip found {off_nominal:+.0f} mm above the recipe's nominal, with a "
                                             f"second edge {-lower[0]:.0f} mm below it along the arch (a cladding's "
@@ -290,33 +306,169 @@ def _fit_cladding(lip: LipEdge, cladding_mm: float, nominal_mm: float, zs, centr
                                     f"{cladding_mm:.0f} mm above it and no arch below it: it may be the cladding's top")
 
 
-def _guided_lower_edge(grey, camera, top: LipEdge, lip_y: float, cladding_mm: float, tol: float, blur_mm: float
-                       ) -> LipEdge | None:
-    """The band's lower edge `cladding_mm` below its top (see _edge_along), as the lip; None where
-    it is not seen."""
-    found = _edge_along(grey, camera, top, lip_y, -cladding_mm, tol, blur_mm, GUIDED_MIN_STEP_DN)
-    if found is None:
+def _band_lower_edge(grey, camera, top: LipEdge, lip_y: float, cladding_mm: float, tol: float, blur_mm: float,
+                     sigma_mm: float, hub_z: float) -> LipEdge | None:
+    """The band's lower edge `cladding_mm` below its top, as the lip; None where it is not seen.
+
+    The top (light paint on black, the clear edge) is followed round the arch as far as it runs
+    above the hub (_follow_edge), and the lower edge is looked for on the mean of the profiles
+    from every point of it (_step_along): a step of a few tenths of a grey level under a dim haze,
+    lost on the ~150 lines over the hub, is clear on a few hundred mm of arch. A band as wide all
+    round its edge lies the same distance down every normal; one grown straight up from the arch
+    (a top curved over the hub is then narrower across it away from the apex: 1.0 mm too high on
+    a 28 mm band) the same distance down every vertical. Both are tried: where both line the
+    edge up about as clearly, the arch lies between their two places (their spread in its
+    uncertainty), unless they lie more than GUIDED_MODEL_DISAGREEMENT_MM apart."""
+    contour = _follow_edge(grey, camera, top, lip_y, sigma_mm, hub_z)
+    if contour is None:
         return None
-    offset, well, step, offset_se, points = found
+    points, normals = contour
+    reach = 4.0 * blur_mm
+    blurs = blur_mm * np.array([1.0, 1.5, 2.2])
+    offsets = np.arange(-cladding_mm - tol - reach, -cladding_mm + tol + reach, STEP_MM)
+    top_offsets = np.arange(-FOLLOW_WINDOW_MM - reach, FOLLOW_WINDOW_MM + reach, STEP_MM)
+    x_hub = float(top.point_world[0])
+    hub_stretch = float(np.hypot(1.0, _slope_at(top)))
+    models = []
+    # down the normals either by the same distance (at the hub, the vertical is longer by the
+    # stretch), or by the distance that makes the same drop (a locally straight edge W below along
+    # the vertical lies W cos(tilt) away along the normal: each line's offset is then the drop)
+    for directions, stretch in ((normals, hub_stretch), (normals * normals[:, 1:], 1.0)):
+        def across(offsets, directions=directions):
+            lines_x = points[:, :1] + offsets[None, :] * directions[:, :1]
+            lines_z = points[:, 1:] + offsets[None, :] * directions[:, 1:]
+            u, v = camera.project_xz_lines(lines_x, lines_z, lip_y)
+            return sample_bilinear(grey, u, v), lines_x, lines_z
+
+        profiles, lines_x, lines_z = across(offsets)
+        # not on the tyre (its outline about the hub, as tall as the hub is high) nor below the hub
+        clear_of_tyre = ((np.hypot(lines_x - x_hub, lines_z - hub_z).min(axis=1) > hub_z + BAND_TYRE_CLEARANCE_MM)
+                         & (lines_z.min(axis=1) > hub_z))
+        # the band's width is measured from its top as found on the same lines by the same model:
+        # the followed points' own bias (a derivative's peak, not the top's step model) cancels
+        top_profiles, _, _ = across(top_offsets)
+        seen = np.isfinite(profiles).all(axis=1) & np.isfinite(top_profiles).all(axis=1) & clear_of_tyre
+        if seen.sum() < 20:
+            continue
+        top_fit = _step_fit(top_offsets, top_profiles[seen].mean(axis=0),
+                            np.arange(-FOLLOW_WINDOW_MM, FOLLOW_WINDOW_MM, 0.05), blurs)
+        if top_fit is None or top_fit[2] < MIN_STEP_DN or top_fit[3] < GUIDED_EVIDENCE:
+            continue
+        sides = points[seen, 0] >= x_hub
+        found = _step_along(offsets, profiles[seen], sides, -cladding_mm + top_fit[0], tol, blur_mm,
+                            GUIDED_MIN_STEP_DN, place=True)
+        if found is None:
+            continue
+        position, well, step, position_se, evidence = found
+        assert position_se is not None  # placed
+        models.append((evidence, (position - top_fit[0]) * stretch, position_se * stretch, well, step,
+                       points[seen] + position * directions[seen]))
+    if not models:
+        return None
+    models.sort(key=lambda m: m[0], reverse=True)
+    _, offset, offset_se, well, step, on_edge = models[0]
+    model_u = GUIDED_MODEL_U_MM
+    if len(models) == 2 and models[1][0] * GUIDED_MODEL_EVIDENCE_RATIO >= models[0][0]:
+        # both fit about as well: the arch lies between them, anywhere alike (GUM 4.3.7), unless
+        # too far apart (where one lines the edges up into a far clearer step, it stands alone)
+        spread = abs(models[0][1] - models[1][1])
+        if spread > GUIDED_MODEL_DISAGREEMENT_MM:
+            return None
+        offset = 0.5 * (models[0][1] + models[1][1])
+        offset_se = float(np.hypot(models[0][2], models[1][2])) / 2.0
+        model_u = float(np.hypot(GUIDED_MODEL_U_MM, spread / (2.0 * np.sqrt(3.0))))
     height = top.height_mm + offset
+    edge_points = np.stack([on_edge[:, 0], np.full(len(on_edge), lip_y), on_edge[:, 1]], axis=1)
     return dataclasses.replace(
-        top, height_mm=height, point_world=np.array([top.point_world[0], lip_y, height]),
+        top, height_mm=height, point_world=np.array([x_hub, lip_y, height]),
         contrast=abs(step), dark_level=min(well, well + step), bright_level=max(well, well + step),
-        edge_points_world=points,
-        height_se_mm=float(np.sqrt(top.height_se_mm**2 + offset_se**2 + GUIDED_MODEL_U_MM**2)), clipped=False)
+        edge_points_world=edge_points,
+        height_se_mm=float(np.sqrt(top.height_se_mm**2 + offset_se**2 + model_u**2)), clipped=False)
+
+
+def _slope_at(edge: LipEdge) -> float:
+    """dZ/dX of the edge's fitted curve at the hub."""
+    points = edge.edge_points_world
+    coef = np.polynomial.polynomial.polyfit(points[:, 0] - float(edge.point_world[0]), points[:, 2], CURVE_DEGREE)
+    return float(coef[1])
+
+
+def _follow_edge(grey, camera, edge: LipEdge, lip_y: float, sigma_mm: float, hub_z: float
+                 ) -> tuple[np.ndarray, np.ndarray] | None:
+    """The edge (a band's top: brighter above) followed outward from its tracked span along its own
+    normal, FOLLOW_STEP_MM at a time, both ways, until it fades (its derivative peak weaker than
+    FOLLOW_MIN_SHARE of the tracked span's), turns tighter than a band could follow, reaches the
+    hub's height or FOLLOW_MAX_ARC_MM. Returns points (N, 2) of (X, Z) on the lip plane and their
+    unit normals (N, 2), pointing out of the opening, or None."""
+    tracked = edge.edge_points_world[np.argsort(edge.edge_points_world[:, 0])][:, [0, 2]]
+    if len(tracked) < 20:
+        return None
+    window = FOLLOW_WINDOW_MM
+    offsets = np.arange(-window - 3.0 * sigma_mm, window + 3.0 * sigma_mm + STEP_MM / 2, STEP_MM)
+
+    def peaks_across(points, normals):
+        lines_x = points[:, :1] + offsets[None, :] * normals[:, :1]
+        lines_z = points[:, 1:] + offsets[None, :] * normals[:, 1:]
+        u, v = camera.project_xz_lines(lines_x, lines_z, lip_y)
+        profiles = sample_bilinear(grey, u, v)
+        inside = np.isfinite(profiles).all(axis=1)
+        d = derivative(np.where(inside[:, None], profiles, 0.0), STEP_MM, sigma_mm)
+        shift, strength = _nearest_peaks(offsets, d, np.zeros(len(points)), window)
+        return np.where(inside, shift, np.nan), np.where(inside, strength, np.nan)
+
+    def normals_of(tangents):
+        # the tangent turned a quarter towards the panel (up at the apex, where it points +X)
+        return np.stack([-tangents[:, 1], tangents[:, 0]], axis=1)
+
+    centre_tangents = np.gradient(tracked, axis=0)
+    centre_tangents /= np.linalg.norm(centre_tangents, axis=1, keepdims=True)
+    _, strength = peaks_across(tracked, normals_of(centre_tangents))
+    reference = float(np.nanmedian(strength))
+    if not np.isfinite(reference) or reference <= 0:
+        return None
+    sides = []
+    for direction in (-1.0, 1.0):
+        side = list(tracked[::-1] if direction < 0 else tracked)
+        arc = 0.0
+        while arc < FOLLOW_MAX_ARC_MM:
+            recent = np.array(side[-int(FOLLOW_TANGENT_MM / TRACK_SPACING_MM):])
+            chord = recent[-1] - recent[0]
+            if np.linalg.norm(chord) < 1.0:
+                break
+            tangent = chord / np.linalg.norm(chord)
+            steps = np.arange(1, FOLLOW_CHUNK + 1)[:, None] * FOLLOW_STEP_MM
+            guess = recent[-1] + steps * tangent
+            normal = normals_of(np.broadcast_to(direction * tangent, guess.shape))
+            shift, strength = peaks_across(guess, normal)
+            good = np.isfinite(shift) & (strength >= FOLLOW_MIN_SHARE * reference)
+            if good.sum() < FOLLOW_CHUNK // 2:
+                break
+            found = guess[good] + shift[good, None] * normal[good]
+            if found[:, 1].min() < hub_z:
+                break
+            # a turn tighter than the band could follow: its lower edge is no offset of the top there
+            turn = np.arccos(np.clip(np.dot(found[-1] - found[0], tangent) / (np.linalg.norm(found[-1] - found[0]) + 1e-9),
+                                     -1.0, 1.0))
+            if turn > FOLLOW_MAX_TURN_RAD:
+                break
+            side.extend(found)
+            arc += FOLLOW_CHUNK * FOLLOW_STEP_MM
+        sides.append(np.array(side))
+    contour = np.concatenate([sides[0][::-1], sides[1][len(tracked):]])
+    # normals from the followed contour itself, its tangent over FOLLOW_TANGENT_MM
+    k = max(1, int(FOLLOW_TANGENT_MM / (2.0 * TRACK_SPACING_MM)))
+    ahead = contour[np.minimum(np.arange(len(contour)) + k, len(contour) - 1)]
+    behind = contour[np.maximum(np.arange(len(contour)) - k, 0)]
+    tangents = ahead - behind
+    tangents /= np.linalg.norm(tangents, axis=1, keepdims=True) + 1e-12
+    return contour, normals_of(tangents)
 
 
 def _edge_along(grey, camera, edge: LipEdge, lip_y: float, shift_mm: float, tol: float, blur_mm: float,
-                min_step_dn: float, place: bool = True):
-    """An edge running along `edge` about shift_mm from it (a band's other edge: below, negative),
-    found on the mean of 160 lines along the edge's curve: a step too faint for one line (0.3-3
-    grey levels under a dim haze) is clear on their mean. Either way up. It must drop the residual
-    of a smooth background by GUIDED_EVIDENCE noise variances (the panel's or the well's shading
-    is no step), be min_step_dn or more, and stand in both halves of the lines alike (a
-    texture's chance alignment does not). Returns (offset at the hub, level below, step, the
-    offset's standard error from a bootstrap over the lines, its points) or None. place False:
-    whether there is one is all that is asked, and the bootstrap (most of the cost) is skipped
-    (the standard error then None)."""
+                min_step_dn: float) -> tuple[float, float, float] | None:
+    """Whether an edge runs along `edge` about shift_mm from it (a band's other edge: below,
+    negative), on the mean of GUIDED_LINES lines along the edge's curve (+-55 mm about the hub):
+    (offset at the hub, level below, step) or None. See _step_along."""
     points = edge.edge_points_world
     if len(points) < 20:
         return None
@@ -335,7 +487,22 @@ def _edge_along(grey, camera, edge: LipEdge, lip_y: float, shift_mm: float, tol:
     seen = np.isfinite(profiles).all(axis=1)
     if seen.sum() < 20:
         return None
-    profiles, sides = profiles[seen], xs[seen] >= 0.0
+    found = _step_along(offsets, profiles[seen], xs[seen] >= 0.0, shift_mm, tol, blur_mm, min_step_dn, place=False)
+    if found is None:
+        return None
+    return found[0] * float(np.hypot(1.0, coef[1])), found[1], found[2]
+
+
+def _step_along(offsets, profiles, sides, shift_mm: float, tol: float, blur_mm: float, min_step_dn: float,
+                place: bool) -> tuple[float, float, float, float | None, float] | None:
+    """An edge at one offset on every line (L, N) of `profiles`, about shift_mm: a step too faint
+    for one line (0.3-3 grey levels under a dim haze) is clear on their mean. Either way up. It
+    must drop the residual of a smooth background by GUIDED_EVIDENCE noise variances (the panel's
+    or the well's shading is no step), be min_step_dn or more, and stand in both halves of the
+    lines (`sides`) alike (a texture's chance alignment does not). Returns (offset, level below,
+    step, the offset's standard error from a bootstrap over the lines, the evidence) or None. place False:
+    whether there is one is all that is asked, and the bootstrap (most of the cost) is skipped
+    (the standard error then None)."""
     mean = profiles.mean(axis=0)
     blurs = blur_mm * np.array([1.0, 1.5, 2.2])
     starts = np.arange(shift_mm - tol, shift_mm + tol, 0.05)
@@ -345,14 +512,17 @@ def _edge_along(grey, camera, edge: LipEdge, lip_y: float, shift_mm: float, tol:
     position, well, step, evidence = fit
     if abs(step) < min_step_dn or evidence < GUIDED_EVIDENCE:
         return None
-    if shift_mm < 0:
-        # a band's moulded lower edge is a bright line a few mm high: its top may be the stronger
-        # step, and the arch is the line's foot, the opposite step just below (+4.8 and +5.7 mm)
+    if shift_mm < 0 and step < 0:
+        # a band's moulded lower edge is a bright line a few mm high: its top (a drop going up) may
+        # be the stronger step, and the arch is the line's foot, the rise just below it and about
+        # as clear (+4.8 and +5.7 mm). A rise is no line's top, and the well's texture under a
+        # drop no foot (the well's shading fitted as one put a plain band's edge 3 mm low)
         below = offsets < position - 1.0
         foot_starts = starts[(starts >= position - LINE_FOOT_MM) & (starts <= position - 1.5)]
         if below.sum() > 10 and foot_starts.size:
             foot = _step_fit(offsets[below], mean[below], foot_starts, blurs)
-            if foot is not None and foot[2] * step < 0 and abs(foot[2]) >= min_step_dn and foot[3] >= GUIDED_EVIDENCE:
+            if (foot is not None and foot[2] >= min_step_dn and foot[3] >= GUIDED_EVIDENCE
+                    and foot[3] >= FOOT_EVIDENCE_SHARE * evidence):
                 position, well, step, evidence = foot
     # the step must show in the levels themselves, not only against the fitted background: a
     # smooth background swallows a smeared edge, and a ripple beside it is fitted as the step
@@ -372,20 +542,18 @@ def _edge_along(grey, camera, edge: LipEdge, lip_y: float, shift_mm: float, tol:
         if (half is None or half[2] * step <= 0 or abs(half[0] - position) > GUIDED_HALVES_MM
                 or half[3] < 0.5 * GUIDED_EVIDENCE):
             return None
-    hub_stretch = float(np.hypot(1.0, coef[1]))
-    found = np.stack([xs + x_hub, np.full(len(xs), lip_y), z_edge + position * stretch], axis=1)
     if not place:
-        return position * hub_stretch, well, step, None, found
+        return position, well, step, None, evidence
     rng = np.random.default_rng(0)  # fixed: the same frame gives the same height
     resampled = [_step_fit(offsets, profiles[rng.integers(0, len(profiles), len(profiles))].mean(axis=0), near, blurs)
                  for _ in range(GUIDED_BOOTSTRAP)]
     spread = np.array([f[0] for f in resampled if f is not None])
     if len(spread) < GUIDED_BOOTSTRAP // 2:
         return None
-    position_se = float(np.std(spread, ddof=1)) * hub_stretch
+    position_se = float(np.std(spread, ddof=1))
     if position_se > GUIDED_MAX_SE_MM:
         return None
-    return position * hub_stretch, well, step, position_se, found
+    return position, well, step, position_se, evidence
 
 
 def _step_fit(z, y, starts, blurs):
