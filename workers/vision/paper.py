@@ -177,8 +177,9 @@ def mser_hub_disc(pre: np.ndarray, box: tuple[int, int, int, int], expected_radi
     x0, y0, x1, y1 = box
     roi = np.ascontiguousarray(pre[y0:y1, x0:x1])
     area = roi.shape[0] * roi.shape[1]
-    mser = cv2.MSER_create(  # type: ignore[attr-defined]  # OpenCV's stubs lack itdelta=MSER_DELTA, min_area=max(int(MSER_MIN_AREA_FRACTION * area), 30),
-                           max_area=int(MSER_MAX_AREA_FRACTION * area))
+    create_mser = cv2.MSER_create  # type: ignore[attr-defined]  # OpenCV's stubs lack it
+    mser = create_mser(delta=MSER_DELTA, min_area=max(int(MSER_MIN_AREA_FRACTION * area), 30),
+                       max_area=int(MSER_MAX_AREA_FRACTION * area))
     regions, boxes = mser.detectRegions(roi)
     mask = np.zeros(roi.shape, np.uint8)
     kept = 0
