@@ -265,8 +265,8 @@ def _sample_arch(rng: np.random.Generator, shape: str, height: float, hub_x: flo
         xi = hub_x - arch_centre_x
         base = height - math.sqrt(radius * radius - xi * xi)
         return {"arch_apex_x": arch_centre_x, "arch_base_z": base, "arch_rise_mm": radius,
-                    "arch_half_width_front_mm": radius, "arch_half_width_rear_mm": radius, "arch_exponent": 2.0,
-                    "arch_corner_radius_mm": 0.0, "arch_top_curvature": 0.0}
+                "arch_half_width_front_mm": radius, "arch_half_width_rear_mm": radius, "arch_exponent": 2.0,
+                "arch_corner_radius_mm": 0.0, "arch_top_curvature": 0.0}
     if shape in ("flat", "asymmetric"):
         if shape == "flat":
             apex_x = arch_centre_x
@@ -283,8 +283,8 @@ def _sample_arch(rng: np.random.Generator, shape: str, height: float, hub_x: flo
         half = half_front if xi >= 0 else half_rear
         rise = (height - base) / _superellipse_profile(xi, half, exponent)
         return {"arch_apex_x": apex_x, "arch_base_z": base, "arch_rise_mm": rise,
-                    "arch_half_width_front_mm": half_front, "arch_half_width_rear_mm": half_rear,
-                    "arch_exponent": exponent, "arch_corner_radius_mm": 0.0, "arch_top_curvature": 0.0}
+                "arch_half_width_front_mm": half_front, "arch_half_width_rear_mm": half_rear,
+                "arch_exponent": exponent, "arch_corner_radius_mm": 0.0, "arch_top_curvature": 0.0}
     if shape == "squared":
         half = tyre_radius + float(rng.uniform(60.0, 100.0))
         corner = float(rng.uniform(90.0, 150.0))
@@ -294,8 +294,8 @@ def _sample_arch(rng: np.random.Generator, shape: str, height: float, hub_x: flo
         top = height + curvature * xi * xi
         base = top - curvature * flat_half * flat_half - corner
         return {"arch_apex_x": arch_centre_x, "arch_base_z": base, "arch_rise_mm": top - base,
-                    "arch_half_width_front_mm": half, "arch_half_width_rear_mm": half, "arch_exponent": 2.0,
-                    "arch_corner_radius_mm": corner, "arch_top_curvature": curvature}
+                "arch_half_width_front_mm": half, "arch_half_width_rear_mm": half, "arch_exponent": 2.0,
+                "arch_corner_radius_mm": corner, "arch_top_curvature": curvature}
     if shape == "trapezoid":
         half = tyre_radius + float(rng.uniform(60.0, 100.0))
         flat_half = float(rng.uniform(70.0, 170.0))
@@ -309,9 +309,9 @@ def _sample_arch(rng: np.random.Generator, shape: str, height: float, hub_x: flo
         slope = min(float(np.tan(np.deg2rad(rng.uniform(30.0, 55.0)))), float(np.min(clear[1:])))
         slope = max(slope, 0.2)
         return {"arch_apex_x": arch_centre_x, "arch_base_z": top - (half - flat_half) * slope,
-                    "arch_rise_mm": (half - flat_half) * slope, "arch_half_width_front_mm": half,
-                    "arch_half_width_rear_mm": half, "arch_exponent": 2.0, "arch_corner_radius_mm": 0.0,
-                    "arch_top_curvature": curvature, "arch_side_slope": slope}
+                "arch_rise_mm": (half - flat_half) * slope, "arch_half_width_front_mm": half,
+                "arch_half_width_rear_mm": half, "arch_exponent": 2.0, "arch_corner_radius_mm": 0.0,
+                "arch_top_curvature": curvature, "arch_side_slope": slope}
     raise ValueError(f"unknown arch shape '{shape}' (expected one of {', '.join(ARCH_SHAPES)})")
 
 

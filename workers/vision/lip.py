@@ -328,25 +328,19 @@ def _band_lower_edge(grey, camera, top: LipEdge, lip_y: float, cladding_mm: floa
     offsets = np.arange(-cladding_mm - tol - reach, -cladding_mm + tol + reach, STEP_MM)
     top_offsets = np.arange(-FOLLOW_WINDOW_MM - reach, FOLLOW_WINDOW_MM + reach, STEP_MM)
     x_hub = float(top.point_world[0])
-    hub_stretch = float(np.hypot(1.0, _slope_at(top)))
+    hub_stretch = float(np.hypot(1.0, _edge_curve(top)[1]))
     models = []
     # down the normals either by the same distance (at the hub, the vertical is longer by the
     # stretch), or by the distance that makes the same drop (a locally straight edge W below along
     # the vertical lies W cos(tilt) away along the normal: each line's offset is then the drop)
     for directions, stretch in ((normals, hub_stretch), (normals * normals[:, 1:], 1.0)):
-        def across(offsets, directions=directions):
-            lines_x = points[:, :1] + offsets[None, :] * directions[:, :1]
-            lines_z = points[:, 1:] + offsets[None, :] * directions[:, 1:]
-            u, v = camera.project_xz_lines(lines_x, lines_z, lip_y)
-            return sample_bilinear(grey, u, v), lines_x, lines_z
-
-        profiles, lines_x, lines_z = across(offsets)
+        profiles, lines_x, lines_z = _profiles_across(grey, camera, points, directions, offsets, lip_y)
         # not on the tyre (its outline about the hub, as tall as the hub is high) nor below the hub
         clear_of_tyre = ((np.hypot(lines_x - x_hub, lines_z - hub_z).min(axis=1) > hub_z + BAND_TYRE_CLEARANCE_MM)
                          & (lines_z.min(axis=1) > hub_z))
         # the band's width is measured from its top as found on the same lines by the same model:
         # the followed points' own bias (a derivative's peak, not the top's step model) cancels
-        top_profiles, _, _ = across(top_offsets)
+        top_profiles, _, _ = _profiles_across(grey, camera, points, directions, top_offsets, lip_y)
         seen = np.isfinite(profiles).all(axis=1) & np.isfinite(top_profiles).all(axis=1) & clear_of_tyre
         if seen.sum() < 20:
             continue
@@ -386,11 +380,19 @@ def _band_lower_edge(grey, camera, top: LipEdge, lip_y: float, cladding_mm: floa
         height_se_mm=float(np.sqrt(top.height_se_mm**2 + offset_se**2 + model_u**2)), clipped=False)
 
 
-def _slope_at(edge: LipEdge) -> float:
-    """dZ/dX of the edge's fitted curve at the hub."""
+def _edge_curve(edge: LipEdge) -> np.ndarray:
+    """The polynomial Z(X - X_hub) through the edge's points (coefficients in rising powers)."""
     points = edge.edge_points_world
-    coef = np.polynomial.polynomial.polyfit(points[:, 0] - float(edge.point_world[0]), points[:, 2], CURVE_DEGREE)
-    return float(coef[1])
+    return np.polynomial.polynomial.polyfit(points[:, 0] - float(edge.point_world[0]), points[:, 2], CURVE_DEGREE)
+
+
+def _profiles_across(grey, camera, points, directions, offsets, lip_y: float):
+    """Grey profiles of the lip plane along straight lines points[i] + offsets * directions[i]
+    ((X, Z) each, (L, 2)): (profiles (L, N), the lines' X, their Z)."""
+    lines_x = points[:, :1] + offsets[None, :] * directions[:, :1]
+    lines_z = points[:, 1:] + offsets[None, :] * directions[:, 1:]
+    u, v = camera.project_xz_lines(lines_x, lines_z, lip_y)
+    return sample_bilinear(grey, u, v), lines_x, lines_z
 
 
 def _follow_edge(grey, camera, edge: LipEdge, lip_y: float, sigma_mm: float, hub_z: float
@@ -407,10 +409,7 @@ def _follow_edge(grey, camera, edge: LipEdge, lip_y: float, sigma_mm: float, hub
     offsets = np.arange(-window - 3.0 * sigma_mm, window + 3.0 * sigma_mm + STEP_MM / 2, STEP_MM)
 
     def peaks_across(points, normals):
-        lines_x = points[:, :1] + offsets[None, :] * normals[:, :1]
-        lines_z = points[:, 1:] + offsets[None, :] * normals[:, 1:]
-        u, v = camera.project_xz_lines(lines_x, lines_z, lip_y)
-        profiles = sample_bilinear(grey, u, v)
+        profiles, _, _ = _profiles_across(grey, camera, points, normals, offsets, lip_y)
         inside = np.isfinite(profiles).all(axis=1)
         d = derivative(np.where(inside[:, None], profiles, 0.0), STEP_MM, sigma_mm)
         shift, strength = _nearest_peaks(offsets, d, np.zeros(len(points)), window)
@@ -433,9 +432,10 @@ def _follow_edge(grey, camera, edge: LipEdge, lip_y: float, sigma_mm: float, hub
         while arc < FOLLOW_MAX_ARC_MM:
             recent = np.array(side[-int(FOLLOW_TANGENT_MM / TRACK_SPACING_MM):])
             chord = recent[-1] - recent[0]
-            if np.linalg.norm(chord) < 1.0:
+            length = float(np.linalg.norm(chord))
+            if length < 1.0:
                 break
-            tangent = chord / np.linalg.norm(chord)
+            tangent = chord / length
             steps = np.arange(1, FOLLOW_CHUNK + 1)[:, None] * FOLLOW_STEP_MM
             guess = recent[-1] + steps * tangent
             normal = normals_of(np.broadcast_to(direction * tangent, guess.shape))
@@ -476,7 +476,7 @@ def _edge_along(grey, camera, edge: LipEdge, lip_y: float, shift_mm: float, tol:
     # curve slopes, its edges lie further apart up a vertical line, by sqrt(1 + slope^2)
     x_hub = float(edge.point_world[0])
     dx = points[:, 0] - x_hub
-    coef = np.polynomial.polynomial.polyfit(dx, points[:, 2], CURVE_DEGREE)
+    coef = _edge_curve(edge)
     # on the narrow span only: further out a trapezoid's corner bends the curve away from a parabola
     xs = np.linspace(max(dx.min(), -TRACK_HALF_SPAN_MM), min(dx.max(), TRACK_HALF_SPAN_MM), GUIDED_LINES)
     z_edge = _curve(coef, xs)
