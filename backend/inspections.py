@@ -9,8 +9,9 @@ import hashlib
 import json
 import re
 import uuid
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import BinaryIO
+from typing import BinaryIO, TypeVar
 from datetime import UTC, datetime, timedelta
 
 import numpy as np
@@ -25,7 +26,7 @@ from backend.errors import APIError
 from backend.models import Calibration, Frame, Inspection
 from backend.principal import Principal
 from backend.storage import FrameStore
-from wheelarch.files import MAX_METADATA_BYTES, ImageSizeMismatch, decode_image
+from wheelarch.files import MAX_METADATA_BYTES, ImageSizeMismatch, check_image, decode_image
 from workers.vision.config import POSITIONS
 
 VIN_PATTERN = re.compile(r"[A-Z0-9-]+")  # ISO 3779 letters and digits; plants' body numbers add '-'
@@ -38,6 +39,7 @@ TEXT_FIELDS = {"vin": _COLUMNS.vin.type.length, "model": _COLUMNS.model_code.typ
 # what a frame part may say it is: a media type (RFC 6838 names) that fits its column
 MEDIA_TYPE_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9!#$&^_.+-]*/[A-Za-z0-9][A-Za-z0-9!#$&^_.+-]*")
 MEDIA_TYPE_LENGTH = Frame.__table__.c.media_type.type.length
+_Read = TypeVar("_Read")  # what a frame reader gives: the pixels, or nothing but its check
 # stored times: a window every stored and queried time lies in, so that no conversion (time zone,
 # epoch microseconds, a spreadsheet's date) overflows at year 1 or 9999
 EARLIEST_TIME = datetime(1970, 1, 1)
@@ -166,8 +168,10 @@ def fingerprint(sub: Submission) -> str:
     return hashlib.sha256(json.dumps(doc, sort_keys=True).encode()).hexdigest()
 
 
-def find_by_key(db: Session, key: str) -> Inspection | None:
-    return db.scalars(select(Inspection).where(Inspection.idempotency_key == key)).first()
+def find_by_key(db: Session, station_id: str, key: str) -> Inspection | None:
+    """The station's inspection submitted under this Idempotency-Key (keys are per station)."""
+    return db.scalars(select(Inspection).where(Inspection.station_id == station_id,
+                                               Inspection.idempotency_key == key)).first()
 
 
 def _same_request(existing: Inspection, request_sha256: str) -> Inspection:
@@ -179,9 +183,28 @@ def _same_request(existing: Inspection, request_sha256: str) -> Inspection:
 
 def decode_frame(f: UploadedFrame, calibrations: dict[str, Calibration], station_id: str,
                  field: str | None = None) -> np.ndarray:
-    """One frame decoded, its header first checked against its camera's size (a frame of another
-    size is never decoded, so a request's pixels are bounded by its cameras), else 422;
-    `field` names the form field, default the frame's position."""
+    """One frame decoded, checked as check_frames checks it; `field` names the form field in the
+    422, default the frame's position. For callers that measure the frame (the master car)."""
+    return _read_frame(f, calibrations, station_id, field, decode_image)
+
+
+def decode_frames(frames: list[UploadedFrame], calibrations: dict[str, Calibration], station_id: str,
+                  field: str | None = None) -> list[np.ndarray]:
+    """Every frame decoded, one after the other (see decode_frame)."""
+    return [decode_frame(f, calibrations, station_id, field) for f in frames]
+
+
+def check_frames(frames: list[UploadedFrame], calibrations: dict[str, Calibration], station_id: str) -> None:
+    """Every frame whole, decodable and of its camera's size, else 422. The header is checked
+    before anything else, so a frame of another size is never inflated or decoded; the pixels
+    are not kept, nor for a PNG even made (wheelarch/files.py check_image): the worker decodes
+    the stored frame once."""
+    for f in frames:
+        _read_frame(f, calibrations, station_id, None, check_image)
+
+
+def _read_frame(f: UploadedFrame, calibrations: dict[str, Calibration], station_id: str, field: str | None,
+                read: Callable[..., _Read]) -> _Read:
     where = f"{f.position}[{f.index}]"
     width, height = calibrations[f.position].camera["image_size"]
     # refused unread when no frame of the camera's size can be that long (decode_image's rule)
@@ -190,7 +213,7 @@ def decode_frame(f: UploadedFrame, calibrations: dict[str, Calibration], station
                        f"a {width}x{height} frame with {MAX_METADATA_BYTES} bytes of metadata or padding",
                        field or f.position)
     try:
-        return decode_image(f.data, expected_size=(width, height))
+        return read(f.data, expected_size=(width, height))
     except ImageSizeMismatch as exc:
         raise APIError(422, "image_size_mismatch", f"{where} is {exc.width}x{exc.height}, camera "
                        f"{station_id}/{f.position} is {width}x{height}", field or f.position) from None
@@ -198,28 +221,16 @@ def decode_frame(f: UploadedFrame, calibrations: dict[str, Calibration], station
         raise APIError(422, "not_an_image", f"{where} ({f.filename or 'unnamed'}): {exc}", field or f.position) from None
 
 
-def decode_frames(frames: list[UploadedFrame], calibrations: dict[str, Calibration], station_id: str,
-                  field: str | None = None) -> list[np.ndarray]:
-    """Every frame decoded, one after the other (see decode_frame); for callers that measure them."""
-    return [decode_frame(f, calibrations, station_id, field) for f in frames]
-
-
-def check_frames(frames: list[UploadedFrame], calibrations: dict[str, Calibration], station_id: str) -> None:
-    """Every frame decodes and is of its camera's size; one decoded frame in memory at a time."""
-    for f in frames:
-        decode_frame(f, calibrations, station_id)
-
-
 def create_inspection(db: Session, store: FrameStore, principal: Principal, sub: Submission,
                       idempotency_key: str | None) -> tuple[Inspection, bool]:
     """Validate and record; returns (inspection, created). A known key returns the earlier inspection."""
     request_sha256 = fingerprint(sub)
-    # the station check first: a key replays only what its own station submitted (the fingerprint
-    # holds the station, so another station's request under the same key is a reuse, never a replay)
+    # the station check first: a key replays only what its own station submitted, and is looked up
+    # among that station's inspections alone
     if principal.station_id is not None and principal.station_id != sub.station_id:
         raise APIError(403, "forbidden", f"this key submits for station '{principal.station_id}' only", "station")
     if idempotency_key:
-        existing = find_by_key(db, idempotency_key)
+        existing = find_by_key(db, sub.station_id, idempotency_key)
         if existing is not None:
             return _same_request(existing, request_sha256), False
     recipe = current_recipe(db, sub.model_code)
@@ -259,7 +270,7 @@ def create_inspection(db: Session, store: FrameStore, principal: Principal, sub:
     except IntegrityError:
         # the same key committed by a concurrent request in the meantime
         db.rollback()
-        existing = find_by_key(db, idempotency_key) if idempotency_key else None
+        existing = find_by_key(db, sub.station_id, idempotency_key) if idempotency_key else None
         if existing is None:
             raise
         return _same_request(existing, request_sha256), False

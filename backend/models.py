@@ -78,6 +78,9 @@ class Inspection(Base):
         Index("ix_inspections_vin_captured", "vin", "captured_at"),
         Index("ix_inspections_captured", "captured_at", "id"),
         Index("ix_inspections_status", "status"),
+        # a key is the submitting station's own: another station's request under the same key is a
+        # new request of that station, never a replay of this one
+        UniqueConstraint("station_id", "idempotency_key", name="uq_inspections_station_idempotency_key"),
     )
     id: Mapped[str] = mapped_column(String(36), primary_key=True)
     vin: Mapped[str] = mapped_column(String(32))
@@ -89,7 +92,7 @@ class Inspection(Base):
     shift: Mapped[str | None] = mapped_column(String(32), nullable=True)
     status: Mapped[str] = mapped_column(String(16), default="queued")  # queued | done | failed
     verdict: Mapped[str | None] = mapped_column(String(16), nullable=True)  # OK | NOK | NotDecidable | INCOMPLETE
-    idempotency_key: Mapped[str | None] = mapped_column(String(128), unique=True, nullable=True)
+    idempotency_key: Mapped[str | None] = mapped_column(String(128), nullable=True)
     request_sha256: Mapped[str] = mapped_column(String(64))
     submitted_by: Mapped[str] = mapped_column(String(128))
     submitted_at: Mapped[datetime] = mapped_column(DateTime, default=utcnow)
@@ -302,3 +305,17 @@ class MasterCheck(Base):
     measured_at: Mapped[datetime] = mapped_column(DateTime, default=utcnow)
     master: Mapped[MasterCalibration] = relationship()
     calibration: Mapped[Calibration] = relationship()
+
+
+class LoginFailure(Base):
+    """The login throttle's state for one key ("user:<name>" or "address:<host>"), shared by every
+    API process through the database (backend/login_throttle.py LoginThrottle). A row lives while its key
+    has failures in the window, a lock, or a lockout count that has not yet been forgotten."""
+
+    __tablename__ = "login_failures"
+    __table_args__ = (Index("ix_login_failures_seen", "seen_at"),)
+    key: Mapped[str] = mapped_column(String(200), primary_key=True)
+    failures: Mapped[list] = mapped_column(JSON)  # epoch seconds of the failures within the window
+    locked_until: Mapped[float] = mapped_column(Float, default=0.0)  # epoch seconds
+    lockouts: Mapped[int] = mapped_column(Integer, default=0)  # since the last successful login
+    seen_at: Mapped[float] = mapped_column(Float)  # epoch seconds of the last failure

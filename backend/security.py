@@ -8,9 +8,6 @@ import hashlib
 import hmac
 import re
 import secrets
-import threading
-import time
-from collections import deque
 from functools import lru_cache
 
 # viewer < engineer < admin for people; mes and station are machine scopes beside them.
@@ -98,54 +95,3 @@ def unknown_user_hash() -> str:
     """A hash to check a password against when there is no such user: the answer then takes as
     long as for a known user, so that timing does not tell which usernames exist."""
     return hash_password(secrets.token_urlsafe(16))
-
-
-class LoginThrottle:
-    """Failed logins per key (a username, an address) within a sliding window. `limit` failures
-    within window_s lock the key for lockout_s, doubling with each further lockout until a login
-    succeeds (capped at max_lockout_s). In memory, per API process: a restart forgets it.
-
-    At most max_keys keys are remembered (a spray of random usernames cannot grow it without
-    bound): past that, the keys seen least recently are forgotten."""
-
-    def __init__(self, window_s: float, lockout_s: float, max_lockout_s: float = 3600.0, max_keys: int = 100_000,
-                 clock=time.monotonic):
-        self.window_s, self.lockout_s, self.max_lockout_s = window_s, lockout_s, max_lockout_s
-        self.max_keys, self.clock = max_keys, clock
-        self._failures: dict[str, deque[float]] = {}
-        self._locked_until: dict[str, float] = {}
-        self._lockouts: dict[str, int] = {}
-        self._lock = threading.Lock()
-
-    def retry_after(self, keys: list[str]) -> float | None:
-        """Seconds until the latest lock among these keys ends, or None when none is locked."""
-        now = self.clock()
-        with self._lock:
-            left = [self._locked_until[k] - now for k in keys if self._locked_until.get(k, 0.0) > now]
-        return max(left) if left else None
-
-    def failed(self, key: str, limit: int) -> bool:
-        """Count a failure; True when it locks the key."""
-        now = self.clock()
-        with self._lock:
-            times = self._failures.pop(key, None) or deque()
-            self._failures[key] = times  # re-inserted: the dict's order is least recently seen first
-            times.append(now)
-            while times and times[0] <= now - self.window_s:
-                times.popleft()
-            locked = len(times) >= limit
-            if locked:
-                n = self._lockouts.get(key, 0) + 1
-                self._lockouts[key] = n
-                self._locked_until[key] = now + min(self.lockout_s * 2 ** (n - 1), self.max_lockout_s)
-                times.clear()
-            while len(self._failures) > self.max_keys:
-                oldest = next(iter(self._failures))
-                for table in (self._failures, self._locked_until, self._lockouts):
-                    table.pop(oldest, None)
-        return locked
-
-    def succeeded(self, key: str) -> None:
-        with self._lock:
-            for table in (self._failures, self._locked_until, self._lockouts):
-                table.pop(key, None)

@@ -41,7 +41,7 @@ class Settings(BaseSettings):
     webhook_max_attempts: int = Field(default=8, ge=1)
     webhook_backoff_s: float = Field(default=5.0, gt=0)  # attempt n waits backoff * 2**(n-1)
     session_hours: float = 12.0
-    # login throttling (backend/security.py LoginThrottle): this many failures within
+    # login throttling (backend/login_throttle.py LoginThrottle): this many failures within
     # login_window_s lock a username (or an address, which many people may share) for
     # login_lockout_s, doubling with each further lockout
     login_failures_per_user: int = Field(default=20, gt=0)

@@ -15,8 +15,10 @@ from tests.service_support import bearer, car_form
 
 
 class Clock:
+    """Epoch seconds that a test moves on: starts now, as the throttle's rows from other tests do."""
+
     def __init__(self):
-        self.now = 1000.0
+        self.now = time.time()
 
     def __call__(self):
         return self.now
@@ -28,12 +30,12 @@ def throttled(service_settings):
     from fastapi.testclient import TestClient
 
     from backend.app import create_app
-    from backend.security import LoginThrottle
+    from backend.login_throttle import LoginThrottle
 
     app = create_app(service_settings)
     clock = Clock()
-    app.state.login_throttle = LoginThrottle(service_settings.login_window_s, service_settings.login_lockout_s,
-                                             clock=clock)
+    app.state.login_throttle = LoginThrottle(app.state.sessions, service_settings.login_window_s,
+                                             service_settings.login_lockout_s, clock=clock)
     with TestClient(app) as c:
         yield c, clock
     app.state.engine.dispose()
@@ -63,11 +65,21 @@ def test_twenty_wrong_passwords_lock_the_user_until_the_back_off_passes(throttle
     assert all(a["after"]["address"] for a in log if a["action"] == "user.login_failed")
 
 
-def test_a_second_lockout_lasts_twice_as_long():
-    from backend.security import LoginThrottle
+def throttle_database(path):
+    """A database with the throttle's table, as a second API process would open it."""
+    from backend.db import Base, make_engine, make_sessionmaker
+
+    engine = make_engine(f"sqlite:///{path}")
+    Base.metadata.create_all(engine)
+    return engine, make_sessionmaker(engine)
+
+
+def test_a_second_lockout_lasts_twice_as_long(tmp_path):
+    from backend.login_throttle import LoginThrottle
 
     clock = Clock()
-    throttle = LoginThrottle(window_s=60, lockout_s=10, clock=clock)
+    engine, sessions = throttle_database(tmp_path / "throttle.db")
+    throttle = LoginThrottle(sessions, window_s=60, lockout_s=10, clock=clock)
     for round_, lock_s in enumerate((10, 20)):
         for _ in range(3):
             throttle.failed("user:x", limit=3)
@@ -78,6 +90,34 @@ def test_a_second_lockout_lasts_twice_as_long():
     for _ in range(3):
         throttle.failed("user:x", limit=3)
     assert throttle.retry_after(["user:x"]) == pytest.approx(10)
+    engine.dispose()
+
+
+def test_api_processes_share_the_failures_and_forget_old_keys(tmp_path):
+    """Two throttles on one database (two API processes, or one restarted): failures counted by
+    either lock the key for both; a key with no failure for an hour and no lock is dropped."""
+    from sqlalchemy import func, select
+
+    from backend.login_throttle import LoginThrottle
+    from backend.models import LoginFailure
+
+    clock = Clock()
+    first_engine, first = throttle_database(tmp_path / "shared.db")
+    second_engine, second = throttle_database(tmp_path / "shared.db")
+    a = LoginThrottle(first, window_s=60, lockout_s=10, clock=clock)
+    b = LoginThrottle(second, window_s=60, lockout_s=10, clock=clock)
+    assert not a.failed("user:x", limit=4) and not b.failed("user:x", limit=4) and not a.failed("user:x", limit=4)
+    assert a.retry_after(["user:x"]) is None
+    assert b.failed("user:x", limit=4)
+    assert a.retry_after(["user:x", "address:y"]) == pytest.approx(10)
+    a.failed("user:spray-1", limit=4)
+    clock.now += 3601
+    b.failed("user:spray-2", limit=4)  # any failure prunes what is forgotten
+    with first() as db:
+        assert set(db.scalars(select(LoginFailure.key))) == {"user:spray-2"}
+        assert db.scalar(select(func.count()).select_from(LoginFailure)) == 1
+    first_engine.dispose()
+    second_engine.dispose()
 
 
 def test_an_unknown_user_is_answered_as_slowly_as_a_known_one(client):
@@ -232,6 +272,27 @@ def test_another_stations_key_cannot_replay_a_result_by_its_idempotency_key(clie
     assert replay.status_code == 403 and replay.json()["field"] == "station" and first.json()["id"] not in replay.text
 
 
+def test_a_key_belongs_to_its_station_so_two_stations_may_use_the_same_one(client, tokens, twin_car):
+    """Keys are unique per station (uq_inspections_station_idempotency_key): a second station's car
+    under a key the first already used is a new inspection, and each station's retry replays its own."""
+    eng, admin = bearer(tokens["engineer"]), bearer(tokens["admin"])
+    doc = client.get("/api/v1/stations/TWIN-1/export", headers=eng).json()
+    doc["station_id"] = "TWIN-KEYS-2"
+    assert client.post("/api/v1/stations/import", json=doc, headers=eng).status_code == 200
+    second = client.post("/api/v1/api-keys", json={"name": "keys-line-2", "role": "station",
+                                                   "station_id": "TWIN-KEYS-2"}, headers=admin).json()["key"]
+    answers = {}
+    for station, token in (("TWIN-1", tokens["station"]), ("TWIN-KEYS-2", second)):
+        data, files = car_form(twin_car, vin="WSHAREDKEY000001", station=station)
+        headers = {**bearer(token), "Idempotency-Key": "shared-line-key-1"}
+        made = client.post("/api/v1/inspections", data=data, files=files, headers=headers)
+        again = client.post("/api/v1/inspections", data=data, files=files, headers=headers)
+        assert made.status_code == 202 and again.status_code == 200, (station, made.text, again.text)
+        assert again.json()["id"] == made.json()["id"]
+        answers[station] = made.json()["id"]
+    assert answers["TWIN-1"] != answers["TWIN-KEYS-2"]
+
+
 def test_the_sqlite_database_is_readable_by_its_owner_only(tmp_path):
     from backend.db import make_engine
 
@@ -242,6 +303,77 @@ def test_the_sqlite_database_is_readable_by_its_owner_only(tmp_path):
     engine.dispose()
     for name in os.listdir(tmp_path):
         assert os.stat(tmp_path / name).st_mode & 0o077 == 0, name
+
+
+def _png(width: int, height: int, colour_type: int, bit_depth: int, rows: bytes, *extra: tuple[bytes, bytes],
+         interlace: int = 0) -> bytes:
+    """A PNG written chunk by chunk, so that a test can make one libpng refuses (extra: chunks
+    before IDAT; rows: the filtered rows, filter byte first)."""
+    import struct
+    import zlib
+
+    def chunk(kind: bytes, body: bytes) -> bytes:
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+
+    header = struct.pack(">IIBBBBB", width, height, bit_depth, colour_type, 0, 0, interlace)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + b"".join(chunk(k, b) for k, b in extra)
+            + chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
+
+
+def _png_cases() -> dict[str, tuple[bytes, bool]]:
+    """name -> (file, whether decode_image must take it)."""
+    import cv2
+    import numpy as np
+
+    grey = (np.arange(48 * 64, dtype=np.uint8).reshape(48, 64) * 7)
+    colour = np.dstack([grey, grey[::-1], 255 - grey])
+    palette = (b"PLTE", bytes(range(48)))  # 16 colours
+    index_rows = b"".join(b"\x00" + bytes([(x + y) % 16 for x in range(64)]) for y in range(48))
+    bad_filter = bytearray(index_rows)
+    bad_filter[30 * 65] = 7  # row 30's filter type
+    bit_rows = b"".join(b"\x00" + bytes([0b10110010] * 8) for _ in range(48))
+    cut = cv2.imencode(".png", grey)[1].tobytes()
+    return {
+        "grey": (cv2.imencode(".png", grey)[1].tobytes(), True),
+        "colour": (cv2.imencode(".png", colour)[1].tobytes(), True),
+        "colour_alpha": (cv2.imencode(".png", np.dstack([colour, grey]))[1].tobytes(), True),
+        "palette": (_png(64, 48, 3, 8, index_rows, palette), True),
+        "palette_transparent": (_png(64, 48, 3, 8, index_rows, palette, (b"tRNS", b"\x00\x80")), True),
+        "grey_1_bit": (_png(64, 48, 0, 1, bit_rows), True),
+        "jpeg_grey": (cv2.imencode(".jpg", grey)[1].tobytes(), True),
+        "jpeg_colour": (cv2.imencode(".jpg", colour)[1].tobytes(), True),
+        "grey_16_bit": (cv2.imencode(".png", grey.astype(np.uint16) * 257)[1].tobytes(), False),
+        "bad_filter_type": (_png(64, 48, 3, 8, bytes(bad_filter), palette), False),
+        "palette_without_plte": (_png(64, 48, 3, 8, index_rows), False),
+        "bad_bit_depth": (_png(64, 48, 2, 4, bit_rows), False),
+        "cut_with_iend": (cut[:len(cut) // 2] + cut[-12:], False),
+    }
+
+
+@pytest.mark.parametrize("name", list(_png_cases()))
+def test_the_uploads_check_takes_what_the_decoder_decodes_and_refuses_the_rest(name, monkeypatch):
+    """check_image (the upload's check, which never decodes a PNG) and decode_image agree: a file
+    the check passes decodes to 8-bit grey or BGR of its header's size; one it refuses either
+    libpng cannot decode or would decode with grey where its data are missing."""
+    import cv2
+    import numpy as np
+
+    from wheelarch import files
+
+    data, decodable = _png_cases()[name]
+    if decodable:
+        image = files.decode_image(data, check_whole=False)
+        assert image.dtype == np.uint8 and image.shape[:2] == (48, 64) and image.ndim in (2, 3)
+        if data.startswith(b"\x89PNG"):
+            monkeypatch.setattr(files.cv2, "imdecode", lambda *_: pytest.fail("the check decoded a PNG"))
+        files.check_image(data, expected_size=(64, 48))
+        return
+    with pytest.raises(ValueError):
+        files.check_image(data, expected_size=(64, 48))
+    with pytest.raises(ValueError):
+        files.decode_image(data)
+    if name in ("bad_filter_type", "palette_without_plte"):  # what the check spares the worker
+        assert cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED) is None
 
 
 def test_a_stored_frame_is_decoded_without_the_second_whole_file_check(monkeypatch):

@@ -39,37 +39,34 @@ def test_a_hostile_frame_is_refused_with_a_code(name, frame_corpus, client, toke
 
 def test_the_memory_class_is_refused_without_decoding_what_is_not_a_camera_frame(car, client, tokens, service_settings,
                                                                               monkeypatch):
-    """Frames of another size are refused from their header, never decoded; a frame too long for
-    the camera is refused unread; the frames that are decoded are decoded one at a time."""
+    """Frames of another size are refused from their header, never read further; a frame too long
+    for the camera is refused unread; the frames that are read whole are read one at a time, and
+    the API decodes none of them (the worker does, once)."""
     from wheelarch import files
 
-    decoded, live = [], [0]
-    real_imdecode = files.cv2.imdecode
+    checked, live = [], [0]
 
-    class CountingCv2:
-        def __getattr__(self, name):
-            return getattr(cv2, name)
-
-        @staticmethod
-        def imdecode(buf, flags):
+    def counting(check):
+        def run(*args):
             live[0] += 1
-            decoded.append(live[0])
+            checked.append(live[0])
             try:
-                return real_imdecode(buf, flags)
+                return check(*args)
             finally:
                 live[0] -= 1
+        return run
 
-    monkeypatch.setattr(files, "cv2", CountingCv2())
+    monkeypatch.setattr(files, "_check_png_data", counting(files._check_png_data))
+    monkeypatch.setattr(files, "_check_jpeg_data", counting(files._check_jpeg_data))
+    monkeypatch.setattr(files, "_decoded", lambda *_: pytest.fail("the API decoded an inspection's frame"))
     for case in memory_cases(car, service_settings.max_upload_bytes, service_settings.max_frames_per_wheel):
-        decoded.clear()
+        checked.clear()
         _run(client, case, tokens)
         if case.name == "every_frame_decoded_then_refused":
             # all but the last, which its header refuses; never two at once
-            assert len(decoded) == len(case.request["files"]) - 1 > 4 and max(decoded) == 1
+            assert len(checked) == len(case.request["files"]) - 1 > 4 and max(checked) == 1
         else:
-            assert decoded == [], case.name
-
-
+            assert checked == [], case.name
 
 
 @pytest.mark.parametrize("name", [*FIELD_CASES, "content_type_100_characters"])

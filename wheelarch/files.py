@@ -77,16 +77,44 @@ class ImageSizeMismatch(ValueError):
         self.width, self.height = width, height
 
 
+def check_image(data: bytes, expected_size: tuple[int, int] | None = None) -> None:
+    """That these bytes are a whole 8-bit grey or colour PNG/JPEG/BMP/TIFF (of `expected_size`,
+    width x height, when given) that decode_image will decode; ValueError says what is wrong.
+
+    For what an upload must prove before it is stored, without keeping or even making its pixels
+    where the format allows: a PNG's header, chunks and image data are checked as its stream is
+    inflated (no unfiltering, no array), a JPEG is decoded to grey by libjpeg-turbo in strict mode;
+    BMP and TIFF, which no station sends, are decoded."""
+    kind, size = _checked_header(data, expected_size)
+    if kind == "png":
+        _check_png_data(data, size)
+    elif kind == "jpeg":
+        _check_jpeg_data(data, size)
+    else:
+        _decoded(data, kind)
+
+
 def decode_image(data: bytes, expected_size: tuple[int, int] | None = None, check_whole: bool = True) -> np.ndarray:
     """Bytes of a PNG/JPEG/BMP/TIFF -> uint8 array (HxW or HxWx3 BGR); ValueError says what is wrong.
 
-    The header is checked before decoding: the format (only these four reach a decoder), the size
+    The header is checked before decoding (see _checked_header): a file whose header cannot be
+    read, with too many pixels, or not of `expected_size` (ImageSizeMismatch) is never decoded.
+    Then that the file is whole (check_image): a truncated PNG or JPEG decodes into a half-grey
+    picture without an error, even with its end marker appended. check_whole False skips that,
+    which costs a second inflate or decode: for bytes checked whole before (a stored frame, read
+    back under its verified checksum)."""
+    kind, size = _checked_header(data, expected_size)
+    if check_whole and kind == "png":
+        _check_png_data(data, size)
+    if check_whole and kind == "jpeg":
+        _check_jpeg_data(data, size)
+    return _decoded(data, kind)
+
+
+def _checked_header(data: bytes, expected_size: tuple[int, int] | None) -> tuple[str, tuple[int, int]]:
+    """(kind, (width, height)) once the format (only these four reach a decoder), the header's size
     (a file whose header cannot be read is refused, never decoded to find out), the pixel count
-    (decompression bombs), `expected_size` (width, height) when given (ImageSizeMismatch: a frame
-    of another size is never decoded), and that the file is whole (a truncated PNG or JPEG decodes
-    into a half-grey picture without an error, even with its end marker appended). check_whole
-    False skips that last check, which costs a second inflate or decode: for bytes checked whole
-    before (a stored frame, read back under its verified checksum)."""
+    (decompression bombs), `expected_size` and the end marker of a PNG or JPEG are right."""
     if not data:
         raise ValueError("empty file")
     kind = _image_kind(data)
@@ -105,10 +133,10 @@ def decode_image(data: bytes, expected_size: tuple[int, int] | None = None, chec
         raise ValueError("truncated PNG (no IEND chunk at the end)")
     if kind == "jpeg" and b"\xff\xd9" not in data[-64:]:
         raise ValueError("truncated JPEG (no end-of-image marker)")
-    if check_whole and kind == "png":
-        _check_png_data(data, size)
-    if check_whole and kind == "jpeg":
-        _check_jpeg_data(data)
+    return kind, size
+
+
+def _decoded(data: bytes, kind: str) -> np.ndarray:
     image = cv2.imdecode(np.frombuffer(data, dtype=np.uint8), cv2.IMREAD_UNCHANGED)
     if image is None:
         raise ValueError(f"not a decodable {kind.upper()} image")
@@ -118,52 +146,77 @@ def decode_image(data: bytes, expected_size: tuple[int, int] | None = None, chec
         image = cv2.cvtColor(image, cv2.COLOR_BGRA2BGR)
     if image.ndim == 3 and image.shape[2] not in (1, 3):
         raise ValueError(f"{image.shape[2]} channels; expected 1 or 3")
-    if len(data) > image.size + MAX_METADATA_BYTES:
-        raise ValueError(f"{len(data)} bytes for {image.size} pixel values: over {MAX_METADATA_BYTES} bytes of "
-                         "metadata or padding")
+    _check_length(len(data), image.size)
     return image
 
 
-def _check_jpeg_data(data: bytes) -> None:
+def _check_length(n_bytes: int, n_values: int) -> None:
+    """A file may exceed the pixel values it decodes to (grey or BGR) by MAX_METADATA_BYTES."""
+    if n_bytes > n_values + MAX_METADATA_BYTES:
+        raise ValueError(f"{n_bytes} bytes for {n_values} pixel values: over {MAX_METADATA_BYTES} bytes of "
+                         "metadata or padding")
+
+
+def _check_jpeg_data(data: bytes, size: tuple[int, int]) -> None:
     """libjpeg-turbo in strict mode: a scan cut short (even with an end marker appended) or corrupt
     entropy data is an error, where OpenCV only warns and fills the rest with grey."""
     import simplejpeg
 
     try:
+        _, _, colourspace, _ = simplejpeg.decode_jpeg_header(data)
         simplejpeg.decode_jpeg(data, colorspace="GRAY", strict=True)
     except ValueError as exc:
         raise ValueError(f"truncated or corrupt JPEG ({str(exc).strip()[:120]})") from None
+    _check_length(len(data), size[0] * size[1] * (1 if colourspace == "Gray" else 3))
 
 
-_PNG_CHANNELS = {0: 1, 2: 3, 3: 1, 4: 2, 6: 4}
+# colour type -> (channels in the file, channels decode_image gives, the bit depths the standard allows)
+_PNG_TYPES = {0: (1, 1, (1, 2, 4, 8, 16)), 2: (3, 3, (8, 16)), 3: (1, 3, (1, 2, 4, 8)), 6: (4, 3, (8, 16))}
 
 
 def _check_png_data(data: bytes, size: tuple[int, int]) -> None:
-    """The chunks' CRCs, and the IDAT stream inflating to exactly the rows the header promises
+    """What libpng would stop at or only warn about, without unfiltering a row: the header's
+    fields, 8-bit samples, a palette before the image data where one is needed, every chunk's CRC,
+    each row's filter type, and the IDAT stream inflating to exactly the rows the header promises
     (libpng takes a short stream followed by IEND as a warning). Inflated in pieces: the check holds
-    no more than a megabyte of pixels at a time."""
+    no more than a megabyte of the stream at a time."""
     import zlib
 
-    bit_depth, colour_type, interlace = data[24], data[25], data[28]
-    if colour_type not in _PNG_CHANNELS:
-        raise ValueError(f"PNG colour type {colour_type} is not one of the standard's")
+    bit_depth, colour_type, compression, filter_method, interlace = data[24:29]
+    if colour_type not in _PNG_TYPES or bit_depth not in _PNG_TYPES[colour_type][2]:
+        raise ValueError(f"PNG colour type {colour_type} with bit depth {bit_depth} is not one of the standard's")
+    if bit_depth == 16:
+        raise ValueError("16-bit PNG (uint16 pixels); expected 8-bit")
+    if compression != 0 or filter_method != 0 or interlace not in (0, 1):
+        raise ValueError("PNG header names an unknown compression, filter or interlace method")
     width, height = size
-    row_bytes = (width * _PNG_CHANNELS[colour_type] * bit_depth + 7) // 8
-    expected = height * (1 + row_bytes) if interlace == 0 else None
-    inflater, inflated, i = zlib.decompressobj(), 0, 8
+    file_channels, decoded_channels, _ = _PNG_TYPES[colour_type]
+    _check_length(len(data), width * height * decoded_channels)
+    row_bytes = (width * file_channels * bit_depth + 7) // 8
+    # without interlacing, each row is a filter-type byte (0-4) and its samples
+    stride = 1 + row_bytes if interlace == 0 else None
+    expected = height * stride if stride is not None else None
+    inflater, inflated, i, palette = zlib.decompressobj(), 0, 8, False
     while i + 12 <= len(data):
         length = int.from_bytes(data[i:i + 4], "big")
         kind, body = data[i + 4:i + 8], data[i + 8:i + 8 + length]
         crc = data[i + 8 + length:i + 12 + length]
         if len(body) != length or len(crc) != 4 or zlib.crc32(kind + body) != int.from_bytes(crc, "big"):
             raise ValueError(f"truncated or corrupt PNG (chunk {kind.decode('latin-1')!r} at byte {i})")
+        palette = palette or kind == b"PLTE"
         if kind == b"IDAT":
+            if colour_type == 3 and not palette:
+                raise ValueError("palette PNG without a PLTE chunk before its image data")
             try:
                 chunk = inflater.decompress(body, 1 << 20)
                 while chunk:
+                    if expected is not None and stride is not None:
+                        if inflated + len(chunk) > expected:
+                            raise ValueError("PNG image data longer than its header says")
+                        first = -inflated % stride  # the first row start within this piece
+                        if np.frombuffer(chunk, np.uint8)[first::stride].max(initial=0) > 4:
+                            raise ValueError("corrupt PNG image data (a row's filter type is not 0-4)")
                     inflated += len(chunk)
-                    if expected is not None and inflated > expected:
-                        raise ValueError("PNG image data longer than its header says")
                     chunk = inflater.decompress(inflater.unconsumed_tail, 1 << 20)
             except zlib.error as exc:
                 raise ValueError(f"corrupt PNG image data ({exc})") from None

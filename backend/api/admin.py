@@ -16,10 +16,11 @@ from backend.api.deps import ROW_ID_MAX, RowId, StrictBody, allow, bearer, curre
 from backend.audit import audit
 from backend.db import utcnow
 from backend.errors import APIError
+from backend.login_throttle import LoginThrottle
 from backend.models import ApiKey, AuditEntry, User
 from backend.principal import Principal
 from backend.results import iso
-from backend.security import (ADMIN, CONFIGURE, MACHINE_ROLES, PEOPLE_ROLES, ROLES, USERNAME_PATTERN, LoginThrottle,
+from backend.security import (ADMIN, CONFIGURE, MACHINE_ROLES, PEOPLE_ROLES, ROLES, USERNAME_PATTERN,
                                hash_password, new_token, password_problem, token_sha256, unknown_user_hash,
                                MAX_PASSWORD_LENGTH, verify_password)
 
@@ -51,7 +52,8 @@ class NewKey(StrictBody):
 def login_throttle(request: Request) -> LoginThrottle:
     state = request.app.state
     if getattr(state, "login_throttle", None) is None:
-        state.login_throttle = LoginThrottle(state.settings.login_window_s, state.settings.login_lockout_s)
+        state.login_throttle = LoginThrottle(state.sessions, state.settings.login_window_s,
+                                             state.settings.login_lockout_s)
     return state.login_throttle
 
 
