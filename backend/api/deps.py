@@ -50,6 +50,11 @@ def get_settings(request: Request) -> Settings:
     return request.app.state.settings
 
 
+# what the OpenAPI document says of a time parameter, parsed by time_query (a string, so that an
+# unparsable or out-of-calendar value gets our {code, message, field} answer)
+ISO_TIME = {"format": "date-time"}
+
+
 def time_query(text: str, name: str) -> datetime:
     """An ISO 8601 time of a query parameter or body field `name`, as naive UTC (422 if not)."""
     try:

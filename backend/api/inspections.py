@@ -14,7 +14,7 @@ from fastapi.responses import JSONResponse
 from sqlalchemy import and_, func, or_, select
 from sqlalchemy.orm import Session, selectinload
 
-from backend.api.deps import allow, get_db, multipart_upload, time_query
+from backend.api.deps import ISO_TIME, allow, get_db, multipart_upload, time_query
 from backend.errors import APIError
 from backend.inspections import create_inspection, mark_enqueued, parse_form
 from backend.models import Event, Inspection, WheelResult
@@ -133,8 +133,8 @@ def list_inspections(
     vin: str | None = None, model: str | None = None, station: str | None = None,
     status: Annotated[str | None, Query(pattern="^(queued|done|failed)$")] = None,
     verdict: Annotated[str | None, Query(pattern=f"^({'|'.join(CAR_VERDICTS)})$")] = None,
-    from_: Annotated[str | None, Query(alias="from", description="captured at or after (ISO 8601)")] = None,
-    to: Annotated[str | None, Query(description="captured before (ISO 8601)")] = None,
+    from_: Annotated[str | None, Query(alias="from", description="captured at or after (ISO 8601)", json_schema_extra=ISO_TIME)] = None,
+    to: Annotated[str | None, Query(description="captured before (ISO 8601)", json_schema_extra=ISO_TIME)] = None,
     limit: Annotated[int, Query(ge=1, le=500)] = 50, cursor: str | None = None,
     vin_contains: Annotated[str | None, Query(min_length=3, max_length=32,
                                               description="part of a VIN, e.g. its last digits")] = None,

@@ -11,7 +11,7 @@ from fastapi import APIRouter, Depends, Query
 from sqlalchemy import func, select
 from sqlalchemy.orm import Session
 
-from backend.api.deps import allow, get_db, time_window
+from backend.api.deps import ISO_TIME, allow, get_db, time_window
 from backend.catalog import current_recipes
 from backend.db import utcnow
 from backend.errors import APIError
@@ -99,8 +99,8 @@ def _hour_start(hour: int) -> datetime:
 
 @router.get("/overview", summary="Cpk and NOK rate per model x position; JPH and cycle-time trend")
 def overview(_: Annotated[Principal, Depends(allow(READ))], db: Annotated[Session, Depends(get_db)],
-             from_: Annotated[str | None, Query(alias="from", description="default: 24 h before `to`")] = None,
-             to: Annotated[str | None, Query(description="default: now (ISO 8601)")] = None,
+             from_: Annotated[str | None, Query(alias="from", description="default: 24 h before `to`", json_schema_extra=ISO_TIME)] = None,
+             to: Annotated[str | None, Query(description="default: now (ISO 8601)", json_schema_extra=ISO_TIME)] = None,
              station: str | None = None):
     """Cells are computed as the SPC page computes its I-MR capability for the same selection
     (measured in the window; the frozen baseline's limits where there is one), so a cell's Cpk

@@ -12,7 +12,7 @@ from pydantic import Field
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
-from backend.api.deps import StrictBody, allow, get_db, time_window
+from backend.api.deps import ISO_TIME, StrictBody, allow, get_db, time_window
 from backend.audit import audit
 from backend.catalog import IDENTIFIER, RECIPE_CODE_LENGTH
 from backend.errors import APIError
@@ -99,8 +99,8 @@ def baseline_json(b: SpcBaseline | None) -> dict:
 def spc_chart(
     model: str, position: str, _: Annotated[Principal, Depends(allow(READ))], db: Annotated[Session, Depends(get_db)],
     chart: ChartParam = "imr", subgroup: SubgroupParam = None, station: str | None = None,
-    from_: Annotated[str | None, Query(alias="from", description="measured at or after (ISO 8601)")] = None,
-    to: Annotated[str | None, Query(description="measured before (ISO 8601)")] = None,
+    from_: Annotated[str | None, Query(alias="from", description="measured at or after (ISO 8601)", json_schema_extra=ISO_TIME)] = None,
+    to: Annotated[str | None, Query(description="measured before (ISO 8601)", json_schema_extra=ISO_TIME)] = None,
     lam: Annotated[float, Query(gt=0, le=1, allow_inf_nan=False, description="EWMA weight")] = 0.2,
     k: Annotated[float, Query(gt=0, le=10, allow_inf_nan=False, description="CUSUM reference value, in standard "
                                                                               "errors")] = 0.5,
@@ -162,8 +162,8 @@ class BaselineIn(StrictBody):
     chart: str = Field(pattern="^(imr|xbar-r|xbar-s)$")
     subgroup: str | None = Field(default=None, pattern="^([2-9]|[1-9][0-9]{1,3}|hour|shift)$")
     station: str | None = None
-    from_: str | None = Field(default=None, alias="from", description="phase-I window start (ISO 8601)")
-    to: str | None = Field(default=None, description="phase-I window end, exclusive (ISO 8601)")
+    from_: str | None = Field(default=None, alias="from", description="phase-I window start (ISO 8601)", json_schema_extra=ISO_TIME)
+    to: str | None = Field(default=None, description="phase-I window end, exclusive (ISO 8601)", json_schema_extra=ISO_TIME)
     reason: str = Field(min_length=3, max_length=2000)
 
 
@@ -231,8 +231,8 @@ GRR_LIMITS = ((10.0, "acceptable"), (30.0, "conditionally acceptable"))
 def gage_rr(model: str, position: str, _: Annotated[Principal, Depends(allow(READ))],
             db: Annotated[Session, Depends(get_db)],
             by: Annotated[str, Query(pattern="^(station|operator)$", description="the appraisers")] = "station",
-            from_: Annotated[str | None, Query(alias="from", description="measured at or after (ISO 8601)")] = None,
-            to: Annotated[str | None, Query(description="measured before (ISO 8601)")] = None):
+            from_: Annotated[str | None, Query(alias="from", description="measured at or after (ISO 8601)", json_schema_extra=ISO_TIME)] = None,
+            to: Annotated[str | None, Query(description="measured before (ISO 8601)", json_schema_extra=ISO_TIME)] = None):
     """Parts are the VINs that every appraiser (station or operator) measured at least twice at this
     position; each cell uses its first r heights, r the smallest count over the cells, so the study
     is balanced. Heights outside that design are counted in `left_out`. The verdict follows AIAG:
@@ -281,7 +281,8 @@ def _export_rows(db: Session, model: str, position: str, station: str | None, fr
             responses={200: {"content": {"text/csv": {}}}})
 def export_csv(model: ExportModel, position: str, _: Annotated[Principal, Depends(allow(READ))],
                db: Annotated[Session, Depends(get_db)], station: str | None = None,
-               from_: Annotated[str | None, Query(alias="from")] = None, to: str | None = None):
+               from_: Annotated[str | None, Query(alias="from", json_schema_extra=ISO_TIME)] = None,
+               to: Annotated[str | None, Query(json_schema_extra=ISO_TIME)] = None):
     body = to_csv(_export_rows(db, model, position, station, from_, to))
     return Response(body, media_type="text/csv; charset=utf-8",
                     headers={"Content-Disposition": content_disposition(f"{model}_{position}.csv")})
@@ -291,7 +292,8 @@ def export_csv(model: ExportModel, position: str, _: Annotated[Principal, Depend
             responses={200: {"content": {"text/plain": {}}}})
 def export_dfq(model: ExportModel, position: str, _: Annotated[Principal, Depends(allow(READ))],
                db: Annotated[Session, Depends(get_db)], station: str | None = None,
-               from_: Annotated[str | None, Query(alias="from")] = None, to: str | None = None):
+               from_: Annotated[str | None, Query(alias="from", json_schema_extra=ISO_TIME)] = None,
+               to: Annotated[str | None, Query(json_schema_extra=ISO_TIME)] = None):
     rows = _export_rows(db, model, position, station, from_, to)
     if not rows:
         raise APIError(404, "no_data", f"no stored heights for {model}/{position} in this selection")
