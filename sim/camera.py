@@ -79,7 +79,8 @@ class TwinCamera:
         if self.settings.is_default():
             path = self.truth_path().parent / self.truth(model_code, index, position)["image"]
             data = path.read_bytes()
-            return Shot(decode_image(data), data, "image/png" if path.suffix == ".png" else "image/jpeg")
+            # the twin's own rendered file, not an upload: the whole-file check is for uploads
+            return Shot(decode_image(data, check_whole=False), data, "image/png" if path.suffix == ".png" else "image/jpeg")
         path = self._settings_dir / f"{position}_{model_code}_{index:05d}.png"
         if not path.exists():
             camera = self.station.cameras[position]
@@ -92,7 +93,7 @@ class TwinCamera:
             tmp.write_bytes(encode_image(image, "png"))
             tmp.replace(path)  # never a half-written frame in the cache
         data = path.read_bytes()
-        return Shot(decode_image(data), data, "image/png")
+        return Shot(decode_image(data, check_whole=False), data, "image/png")
 
     def burst(self, model_code: str, index: int, position: str, count: int, rng: np.random.Generator,
               bad: bool = False) -> list[Shot]:

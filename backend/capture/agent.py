@@ -12,6 +12,7 @@ import threading
 import time
 import uuid
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
@@ -54,29 +55,18 @@ class Agent:
         self._wake = threading.Event()
         self._stop = threading.Event()
         self._capture_lock = threading.Lock()
+        self._cameras = ThreadPoolExecutor(max_workers=len(source.positions), thread_name_prefix="camera")
         self._sender: threading.Thread | None = None
 
     # -- capture ------------------------------------------------------------------------------
     def capture(self, trigger: Trigger) -> SpooledCar:
-        """Take the car's frames, keep the sharpest per wheel, spool it; raises CaptureError."""
+        """Take the car's frames, keep the sharpest per wheel, spool it; raises CaptureError. The
+        cameras are triggered together, as a station's are: their bursts are taken at once."""
         captured_at = datetime.now(UTC)
         with self._capture_lock:
-            frames, chosen = [], {}
-            for position in self.source.positions:
-                shots = self.source.burst(trigger, position, self.shots)
-                if not shots:
-                    raise CaptureError(f"camera {position}: no frame")
-                scores = [focus_score(s.image) for s in shots]
-                best = max(range(len(shots)), key=scores.__getitem__)
-                shot = shots[best]
-                data, media = shot.encoded, shot.media_type
-                if data is None:
-                    ok, buf = cv2.imencode(".png", shot.image, [cv2.IMWRITE_PNG_COMPRESSION, 1])
-                    if not ok:
-                        raise CaptureError(f"camera {position}: the frame cannot be encoded")
-                    data, media = buf.tobytes(), "image/png"
-                frames.append((position, data, media))
-                chosen[position] = {"shot": best, "focus": [round(s, 2) for s in scores]}
+            taken = list(self._cameras.map(lambda position: self._take(trigger, position), self.source.positions))
+            frames = [frame for frame, _ in taken]
+            chosen = {position: choice for (position, _, _), choice in taken}
             meta = {"idempotency_key": f"{self.station}-{uuid.uuid4().hex}",
                     "form": {"vin": trigger.vin, "model": trigger.model, "station": self.station,
                              "captured_at": captured_at.isoformat(),
@@ -85,6 +75,23 @@ class Agent:
             car = self.spool.put(meta, frames)
         self._wake.set()
         return car
+
+    def _take(self, trigger: Trigger, position: str) -> tuple[tuple[str, bytes, str], dict]:
+        """One camera's burst: its sharpest shot as (position, encoded bytes, media type), and the
+        choice made (which shot, every shot's focus score)."""
+        shots = self.source.burst(trigger, position, self.shots)
+        if not shots:
+            raise CaptureError(f"camera {position}: no frame")
+        scores = [focus_score(s.image) for s in shots]
+        best = max(range(len(shots)), key=scores.__getitem__)
+        shot = shots[best]
+        data, media = shot.encoded, shot.media_type
+        if data is None:
+            ok, buf = cv2.imencode(".png", shot.image, [cv2.IMWRITE_PNG_COMPRESSION, 1])
+            if not ok:
+                raise CaptureError(f"camera {position}: the frame cannot be encoded")
+            data, media = buf.tobytes(), "image/png"
+        return (position, data, media), {"shot": best, "focus": [round(s, 2) for s in scores]}
 
     # -- sending ------------------------------------------------------------------------------
     def post(self, car: SpooledCar) -> str:
@@ -154,6 +161,7 @@ class Agent:
         self._wake.set()
         if self._sender is not None:
             self._sender.join(timeout=60)
+        self._cameras.shutdown()
         self.client.close()
         self.spool.close()
 

@@ -106,7 +106,8 @@ class TwinSource:
 
     def __init__(self, camera: TwinCamera, positions: list[str], seed: int = 0):
         self.camera, self.positions = camera, positions
-        self._rng = np.random.default_rng(seed)
+        # a stream per camera: the agent takes the cameras' bursts at once, on threads of its own
+        self._rngs = {position: np.random.default_rng([seed, k]) for k, position in enumerate(positions)}
 
     def burst(self, trigger: Trigger, position: str, count: int) -> list[Shot]:
         from sim.catalog import MODELS
@@ -116,4 +117,5 @@ class TwinSource:
             raise CaptureError(f"the twin has no model '{trigger.model}' (has {', '.join(MODELS)})")
         if not 0 <= index < self.camera.count:
             raise CaptureError(f"twin car {trigger.model}[{index}]: the set has {self.camera.count} per model")
-        return self.camera.burst(trigger.model, index, position, count, self._rng, bad=bool(trigger.twin.get("bad")))
+        return self.camera.burst(trigger.model, index, position, count, self._rngs[position],
+                                 bad=bool(trigger.twin.get("bad")))
