@@ -10,6 +10,7 @@ import json
 import re
 import uuid
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import BinaryIO, TypeVar
 from datetime import UTC, datetime, timedelta
@@ -26,7 +27,7 @@ from backend.errors import APIError
 from backend.models import Calibration, Frame, Inspection
 from backend.principal import Principal
 from backend.storage import FrameStore
-from wheelarch.files import MAX_METADATA_BYTES, ImageSizeMismatch, check_image, decode_image
+from wheelarch.files import MAX_METADATA_BYTES, ImageSizeMismatch, check_image, decode_image, read_header
 from workers.vision.config import POSITIONS
 
 VIN_PATTERN = re.compile(r"[A-Z0-9-]+")  # ISO 3779 letters and digits; plants' body numbers add '-'
@@ -40,6 +41,10 @@ TEXT_FIELDS = {"vin": _COLUMNS.vin.type.length, "model": _COLUMNS.model_code.typ
 MEDIA_TYPE_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9!#$&^_.+-]*/[A-Za-z0-9][A-Za-z0-9!#$&^_.+-]*")
 MEDIA_TYPE_LENGTH = Frame.__table__.c.media_type.type.length
 _Read = TypeVar("_Read")  # what a frame reader gives: the pixels, or nothing but its check
+# zlib's inflate and libjpeg-turbo run without the GIL: a request's frames are checked two at a
+# time, so a car's upload takes about half as long while a core is free. Two, not more: each
+# check holds its frame's bytes (docs/security.md counts them in the memory per request).
+_CHECK_POOL = ThreadPoolExecutor(max_workers=2, thread_name_prefix="frame-check")
 # stored times: a window every stored and queried time lies in, so that no conversion (time zone,
 # epoch microseconds, a spreadsheet's date) overflows at year 1 or 9999
 EARLIEST_TIME = datetime(1970, 1, 1)
@@ -198,9 +203,12 @@ def check_frames(frames: list[UploadedFrame], calibrations: dict[str, Calibratio
     """Every frame whole, decodable and of its camera's size, else 422. The header is checked
     before anything else, so a frame of another size is never inflated or decoded; the pixels
     are not kept, nor for a PNG even made (wheelarch/files.py check_image): the worker decodes
-    the stored frame once."""
-    for f in frames:
-        _read_frame(f, calibrations, station_id, None, check_image)
+    the stored frame once. Two frames are checked at a time (_CHECK_POOL)."""
+    for f in frames:  # every header first: a frame of another size stops the request before any is inflated
+        _read_frame(f, calibrations, station_id, None, read_header)
+    checks = [_CHECK_POOL.submit(_read_frame, f, calibrations, station_id, None, check_image) for f in frames]
+    for check in checks:  # the first bad frame in the request's order is the one reported
+        check.result()
 
 
 def _read_frame(f: UploadedFrame, calibrations: dict[str, Calibration], station_id: str, field: str | None,

@@ -168,23 +168,25 @@ def frame_cases(car: Car) -> list[Case]:
 
 def memory_cases(car: Car, max_upload_bytes: int, frames_per_wheel: int) -> list[Case]:
     """The requests that took the API to gigabytes: big frames under the pixel limit, cheap on the
-    wire; and the worst a request may hold, a body at the upload limit whose frame is of the
-    camera's size (so it is decoded) and refused after."""
+    wire; and the worst a request may hold: every frame of the camera's size read whole before the
+    last is refused, and a body at the upload limit whose frame is of the camera's size."""
     big = png_zeros(7700, 7700, colour=True)
     image = cv2.imdecode(np.frombuffer(car.frames["FL"][1], np.uint8), cv2.IMREAD_UNCHANGED)
     png = _encode(".png", image)
     others = sum(len(b) for pos, (_, b, _) in car.frames.items() if pos != "FL")
     padding = max_upload_bytes - others - len(png) - 64 * 1024
     padded = png[:33] + _png_chunk(b"tEXt", b"Comment\0" + b"x" * padding) + png[33:]
-    wrong = _encode(".png", np.zeros((image.shape[0] // 2, image.shape[1] // 2), np.uint8))
+    # of the camera's size, so its header passes, but cut short: refused by the whole-file check,
+    # after every frame before it was read
+    cut = png[:len(png) // 2] + png[-12:]
     # as many frames per wheel as the limits take
     per_wheel = max(1, min(frames_per_wheel, (max_upload_bytes - 256 * 1024) // sum(len(b) for _, b, _ in
                                                                                   car.frames.values())))
     every_frame = {pos: [part] * per_wheel for pos, part in car.frames.items()}
-    every_frame["RR"] = every_frame["RR"][:-1] + [("wrong.png", wrong, "image/png")]
+    every_frame["RR"] = every_frame["RR"][:-1] + [("cut.png", cut, "image/png")]
     return [
-        Case("every_frame_decoded_then_refused", "memory", "POST", "/api/v1/inspections", "station",
-             "image_size_mismatch", "RR", None, car.form("WHOSTILEMEM00004", replace=every_frame)),
+        Case("every_frame_read_then_refused", "memory", "POST", "/api/v1/inspections", "station",
+             "not_an_image", "RR", "truncated", car.form("WHOSTILEMEM00004", replace=every_frame)),
         Case("png_7700_x_frames", "memory", "POST", "/api/v1/inspections", "station", "image_size_mismatch", "FL",
              "is 7700x7700", car.form("WHOSTILEMEM00001", replace={
                  "FL": [(f"big{k}.png", big, "image/png") for k in range(frames_per_wheel)]})),

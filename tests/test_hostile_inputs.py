@@ -40,7 +40,7 @@ def test_a_hostile_frame_is_refused_with_a_code(name, frame_corpus, client, toke
 def test_the_memory_class_is_refused_without_decoding_what_is_not_a_camera_frame(car, client, tokens, service_settings,
                                                                               monkeypatch):
     """Frames of another size are refused from their header, never read further; a frame too long
-    for the camera is refused unread; the frames that are read whole are read one at a time, and
+    for the camera is refused unread; the frames that are read whole are read two at a time, and
     the API decodes none of them (the worker does, once)."""
     from wheelarch import files
 
@@ -62,9 +62,9 @@ def test_the_memory_class_is_refused_without_decoding_what_is_not_a_camera_frame
     for case in memory_cases(car, service_settings.max_upload_bytes, service_settings.max_frames_per_wheel):
         checked.clear()
         _run(client, case, tokens)
-        if case.name == "every_frame_decoded_then_refused":
-            # all but the last, which its header refuses; never two at once
-            assert len(checked) == len(case.request["files"]) - 1 > 4 and max(checked) == 1
+        if case.name == "every_frame_read_then_refused":
+            # every frame (the last is cut short), at most two at once (the check pool)
+            assert len(checked) == len(case.request["files"]) > 4 and max(checked) <= 2
         else:
             assert checked == [], case.name
 

@@ -85,7 +85,7 @@ def check_image(data: bytes, expected_size: tuple[int, int] | None = None) -> No
     where the format allows: a PNG's header, chunks and image data are checked as its stream is
     inflated (no unfiltering, no array), a JPEG is decoded to grey by libjpeg-turbo in strict mode;
     BMP and TIFF, which no station sends, are decoded."""
-    kind, size = _checked_header(data, expected_size)
+    kind, size = read_header(data, expected_size)
     if kind == "png":
         _check_png_data(data, size)
     elif kind == "jpeg":
@@ -97,13 +97,13 @@ def check_image(data: bytes, expected_size: tuple[int, int] | None = None) -> No
 def decode_image(data: bytes, expected_size: tuple[int, int] | None = None, check_whole: bool = True) -> np.ndarray:
     """Bytes of a PNG/JPEG/BMP/TIFF -> uint8 array (HxW or HxWx3 BGR); ValueError says what is wrong.
 
-    The header is checked before decoding (see _checked_header): a file whose header cannot be
+    The header is checked before decoding (see read_header): a file whose header cannot be
     read, with too many pixels, or not of `expected_size` (ImageSizeMismatch) is never decoded.
     Then that the file is whole (check_image): a truncated PNG or JPEG decodes into a half-grey
     picture without an error, even with its end marker appended. check_whole False skips that,
     which costs a second inflate or decode: for bytes checked whole before (a stored frame, read
     back under its verified checksum)."""
-    kind, size = _checked_header(data, expected_size)
+    kind, size = read_header(data, expected_size)
     if check_whole and kind == "png":
         _check_png_data(data, size)
     if check_whole and kind == "jpeg":
@@ -111,8 +111,8 @@ def decode_image(data: bytes, expected_size: tuple[int, int] | None = None, chec
     return _decoded(data, kind)
 
 
-def _checked_header(data: bytes, expected_size: tuple[int, int] | None) -> tuple[str, tuple[int, int]]:
-    """(kind, (width, height)) once the format (only these four reach a decoder), the header's size
+def read_header(data: bytes, expected_size: tuple[int, int] | None = None) -> tuple[str, tuple[int, int]]:
+    """(kind, (width, height)), read without inflating or decoding anything, once the format (only these four reach a decoder), the header's size
     (a file whose header cannot be read is refused, never decoded to find out), the pixel count
     (decompression bombs), `expected_size` and the end marker of a PNG or JPEG are right."""
     if not data:

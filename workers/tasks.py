@@ -36,7 +36,8 @@ TRANSIENT = (DatabaseError, InterfaceError, BrokerError)
 # Per worker process: undistortion/rectification maps per calibration version (they never change,
 # a new calibration is a new id), and the database engine, made after the fork.
 _prepared: dict[int, PreparedCamera] = {}
-_DECODE_POOL = ThreadPoolExecutor(max_workers=2, thread_name_prefix="decode")
+# a car's frames decoded, then its wheels measured, two at a time (see process_inspection)
+_FRAME_POOL = ThreadPoolExecutor(max_workers=2, thread_name_prefix="frames")
 _sessions = None
 
 
@@ -123,14 +124,20 @@ def process_inspection(inspection_id: str, store: FrameStore) -> list[int]:
     wheels: dict[str, tuple[Measurement, list[Measurement], float]] = {}
     try:
         # OpenCV decodes without the GIL: all the car's frames side by side, while a core is free
-        decoded = dict(zip(frame_ids, _DECODE_POOL.map(_load_frame, [store] * len(frame_ids),
+        decoded = dict(zip(frame_ids, _FRAME_POOL.map(_load_frame, [store] * len(frame_ids),
                                                          [f for fs in by_position.values() for f in fs])))
-        for pos, frames in by_position.items():
+        # prepared and loaded here, once, not raced for by the threads below
+        cameras = {pos: prepared_camera(calibrations[pos]) for pos in by_position}
+        measuring = station_settings()
+
+        def measured(pos: str) -> tuple[Measurement, list[Measurement], float]:
+            frames = by_position[pos]
             images = [decoded[(pos, f.index)][0] for f in frames]
-            decode_ms = sum(decoded[(pos, f.index)][1] for f in frames)
-            combined, per_frame = measure_wheel(images, prepared_camera(calibrations[pos]), model, pos,
-                                                station_settings())
-            wheels[pos] = (combined, per_frame, decode_ms)
+            combined, per_frame = measure_wheel(images, cameras[pos], model, pos, measuring)
+            return combined, per_frame, sum(decoded[(pos, f.index)][1] for f in frames)
+
+        # two wheels at a time: much of the pipeline (OpenCV, numpy, ONNX) runs without the GIL
+        wheels = dict(zip(by_position, _FRAME_POOL.map(measured, by_position)))
         failure = None
     except (OSError, ValueError) as exc:  # a frame missing or damaged on disk: nothing to measure
         failure = f"{exc.__class__.__name__}: {exc}"
