@@ -10,10 +10,11 @@ import threading
 import httpx
 import pytest
 from asyncua import Client, ua
+from cryptography import x509
 
 from backend.opcua.model import CONTENT_LAYOUT, Refused, VisionState, may_call, read_result_content, result_content
 from backend.opcua.plc import MethodFailed, Plc
-from backend.opcua.server import OpcUaConfig, start_station, stop_station
+from backend.opcua.server import OpcUaConfig, start_station, stop_station, trust_client_certificate
 from bench.stack import free_port
 from tests.service_support import bearer, start_worker, stop_process
 from workers.vision.config import POSITIONS
@@ -97,6 +98,7 @@ def plc_run(stack, body, user=ENGINEER, mode="SignAndEncrypt"):
 
     async def run():
         plc = Plc(stack["config"].endpoint, stack["folder"] / "plc", *user, mode=mode)
+        trust_client_certificate(stack["folder"] / "opcua", (await plc.certificate())[0])
         await plc.connect()
         try:
             while (await plc.state())[0] == "Preoperational":
@@ -199,6 +201,30 @@ def test_security_modes_users_and_roles(opcua_stack):
         return await plc.prepare("B")
 
     assert plc_run(opcua_stack, as_station, user=("key", opcua_stack["tokens"]["station"])) == "B@v1"
+
+
+def test_a_client_certificate_not_on_the_trust_list_is_refused_and_kept_for_the_administrator(opcua_stack,
+                                                                                                  tmp_path):
+    """A new client with a valid user but an unknown certificate gets BadCertificateUntrusted; its
+    certificate waits in pki/rejected/; moved into pki/trusted/, it connects."""
+    pki = opcua_stack["folder"] / "opcua" / "pki"
+
+    async def attempt() -> str:
+        plc = Plc(opcua_stack["config"].endpoint, tmp_path / "new-plc", *ENGINEER)
+        await plc.connect()
+        try:
+            return (await plc.state())[0]
+        finally:
+            await plc.disconnect()
+
+    before = set(pki.joinpath("rejected").iterdir())
+    with pytest.raises(ua.uaerrors.BadCertificateUntrusted):
+        asyncio.run(attempt())
+    (kept,) = set(pki.joinpath("rejected").iterdir()) - before
+    new_cert = x509.load_der_x509_certificate((tmp_path / "new-plc" / "plc-cert.der").read_bytes())
+    assert x509.load_der_x509_certificate(kept.read_bytes()) == new_cert
+    kept.rename(pki / "trusted" / kept.name)  # what the administrator does, no restart
+    assert asyncio.run(attempt()) in ("Operational", "Preoperational")
 
 
 def test_a_server_restart_mid_line_loses_no_result(opcua_stack):

@@ -40,6 +40,9 @@ def serve(
     folder: Annotated[Path | None, typer.Option("--folder", help="frames from a watched folder (FL/ FR/ RL/ RR/) "
                                                                  "instead of the twin")] = None,
     allow_anonymous: Annotated[bool, typer.Option("--allow-anonymous", help="anonymous sessions may read")] = False,
+    trust_any_client: Annotated[bool, typer.Option("--trust-any-client", help="accept any client certificate "
+                                                   "(commissioning); else only those in DATA_DIR/opcua/pki/trusted/")
+                                ] = False,
 ) -> None:
     """Serve OPC 40100-1 on opc.tcp://HOST:PORT (Basic256Sha256 Sign / SignAndEncrypt, service users)."""
     from backend.capture.sources import FolderSource, TwinSource
@@ -67,7 +70,8 @@ def serve(
         source = TwinSource(camera, list(POSITIONS))
     logging.basicConfig(level=logging.WARNING, format="%(message)s")
     logging.getLogger("wheelarch.opcua").setLevel(logging.INFO)
-    config = OpcUaConfig(station, f"opc.tcp://{host}:{port}", data_dir, url, allow_anonymous=allow_anonymous)
+    config = OpcUaConfig(station, f"opc.tcp://{host}:{port}", data_dir, url, allow_anonymous=allow_anonymous,
+                         trust_any_client=trust_any_client)
 
     async def run() -> None:
         server = await start_station(config, source, key, read_key, data_dir / "spool" / f"opcua-{station}",

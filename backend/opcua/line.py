@@ -11,7 +11,7 @@ from pathlib import Path
 
 from backend.line import LINE_SEED, twin_vin
 from backend.opcua.plc import MethodFailed, Plc
-from backend.opcua.server import OpcUaConfig, start_station, stop_station
+from backend.opcua.server import OpcUaConfig, start_station, stop_station, trust_client_certificate
 
 
 async def run_plc_line(service_url: str, station_key: str, read_key: str, admin_password: str, data_dir: Path,
@@ -29,6 +29,8 @@ async def run_plc_line(service_url: str, station_key: str, read_key: str, admin_
     server = await start_station(config, TwinSource(camera, list(POSITIONS), seed=seed), station_key, read_key,
                                  data_dir / "spool" / "opcua-TWIN-1", echo=echo)
     plc = Plc(config.endpoint, data_dir / "plc", "admin", admin_password)
+    # the line's own PLC, commissioned as a plant's would be: its certificate on the trust list
+    trust_client_certificate(data_dir / "opcua", (await plc.certificate())[0])
     rng = random.Random(seed)
     report = {"submitted": 0, "results": 0, "refused": 0, "latencies_s": [], "result_ids": []}
     try:

@@ -47,10 +47,16 @@ class Plc:
         self.results: asyncio.Queue[Received] = asyncio.Queue()
         self.errors: list[str] = []
 
-    async def connect(self) -> None:
+    async def certificate(self) -> tuple[Path, Path]:
+        """The PLC's application instance certificate (DER) and key, made on first use: the server
+        must have the certificate on its trust list before the PLC connects."""
         cert, key = await self.client.setup_self_signed_certificate(self.cert_dir / "plc-key.pem",
                                                                     self.cert_dir / "plc-cert.der",
                                                                     host_name="localhost")
+        return Path(cert), Path(key)
+
+    async def connect(self) -> None:
+        cert, key = await self.certificate()
         await self.client.set_security(SecurityPolicyBasic256Sha256, str(cert), str(key),
                                        mode=getattr(ua.MessageSecurityMode, self.mode))
         await self.client.connect()

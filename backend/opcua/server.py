@@ -21,9 +21,14 @@ import httpx
 from asyncua import Node, Server, ua
 from asyncua.common.instantiate_util import instantiate
 from asyncua.crypto import cert_gen
+from asyncua.common.utils import ServiceError
 from asyncua.crypto.permission_rules import PermissionRuleset, User, UserRole
+from asyncua.crypto.truststore import TrustStore
+from asyncua.crypto.validator import CertificateValidator, CertificateValidatorOptions
 from asyncua.server.user_managers import UserManager
 from asyncua.ua.ua_binary import struct_from_binary
+from cryptography import x509
+from cryptography.hazmat.primitives import hashes, serialization
 from cryptography.x509.oid import ExtendedKeyUsageOID
 
 from backend.capture.agent import Agent
@@ -48,6 +53,7 @@ class OpcUaConfig:
     data_dir: Path  # the server's certificate and key live in data_dir/opcua/
     service_url: str
     allow_anonymous: bool = False  # an anonymous session reads (viewer), it never operates
+    trust_any_client: bool = False  # accept any client certificate (commissioning); else the trust list
     result_timeout_s: float = 60.0  # a car not measured by then puts the station in Error
 
 
@@ -108,6 +114,48 @@ async def ensure_certificate(folder: Path, host: str) -> tuple[Path, Path]:
     return cert, key
 
 
+class ClientCertificates:
+    """The trust list of client certificates (OPC UA Part 4 §6.1.3, the GDS folders' layout): a
+    client connects only with a certificate in `<data dir>/opcua/pki/trusted/` (DER or PEM), or one
+    issued by a CA there, that is in date, names the client's application URI, and may be used by a
+    client. A refused one is written to `pki/rejected/` under its SHA-1 thumbprint, for an
+    administrator to look at and move into trusted/; the folder is read again for each new secure
+    channel, so that needs no restart. `trust_any` turns the trust list off (commissioning)."""
+
+    def __init__(self, folder: Path, trust_any: bool = False):
+        self.trusted, self.rejected, self.trust_any = folder / "pki" / "trusted", folder / "pki" / "rejected", trust_any
+        for d in (self.trusted, self.rejected):
+            d.mkdir(parents=True, exist_ok=True)
+
+    async def __call__(self, cert: x509.Certificate, app_description: ua.ApplicationDescription) -> None:
+        options = CertificateValidatorOptions.EXT_VALIDATION | CertificateValidatorOptions.PEER_CLIENT
+        store = None
+        if not self.trust_any:
+            options |= CertificateValidatorOptions.TRUSTED
+            if any(self.trusted.iterdir()):
+                store = TrustStore([self.trusted], [])
+                await store.load()
+        try:
+            if not self.trust_any and store is None:
+                raise ServiceError(ua.StatusCodes.BadCertificateUntrusted)
+            await CertificateValidator(options, store).validate(cert, app_description)
+        except ServiceError:
+            name = cert.fingerprint(hashes.SHA1()).hex()  # the thumbprint, as OPC UA names certificates
+            (self.rejected / f"{name}.der").write_bytes(cert.public_bytes(serialization.Encoding.DER))
+            log.warning("opcua: client certificate of %s refused; kept as %s", app_description.ApplicationUri,
+                        self.rejected / f"{name}.der")
+            raise
+
+
+def trust_client_certificate(folder: Path, certificate: Path) -> Path:
+    """Put a client's certificate (DER or PEM) on the server's trust list; returns where it went."""
+    trusted = folder / "pki" / "trusted"
+    trusted.mkdir(parents=True, exist_ok=True)
+    target = trusted / certificate.name
+    target.write_bytes(certificate.read_bytes())
+    return target
+
+
 def _text(struct) -> str:
     """The Id of an id structure (PartIdDataType, RecipeIdExternalDataType, ...); '' when absent."""
     return "" if struct is None else (getattr(struct, "Id", None) or "").strip()
@@ -139,6 +187,7 @@ class VisionServer:
         await s.load_certificate(str(cert))
         await s.load_private_key(str(key))
         s.set_security_policy(list(SECURITY_POLICIES.values()), permission_ruleset=self.roles)
+        s.set_certificate_validator(ClientCertificates(self.config.data_dir / "opcua", self.config.trust_any_client))
         s.set_identity_tokens([ua.UserNameIdentityToken] + ([ua.AnonymousIdentityToken]
                                                             if self.config.allow_anonymous else []))
         await s.import_xml(str(NODESET))
