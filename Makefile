@@ -17,7 +17,8 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 # The main job: the inspection service on this machine, nothing else to install (SQLite, the
-# filesystem broker, one API, one worker and a simulated line at 60 JPH). Ctrl-C stops it.
+# filesystem broker, one API, one worker and a simulated line at 60 JPH, its PLC triggering the
+# station over OPC UA). Ctrl-C stops it.
 run: setup
 	$(BIN)/wheelarch serve --embedded
 

@@ -92,10 +92,16 @@ def serve(
     embedded: Annotated[bool, typer.Option("--embedded", help="SQLite, filesystem broker, API + worker + line")] = False,
     jph: Annotated[float, typer.Option("--jph", help="the simulated line's rate (embedded)")] = 60.0,
     data_dir: Annotated[Path | None, typer.Option("--data-dir", help="embedded: where the database, broker and frames live")] = None,
+    plc: Annotated[str, typer.Option("--plc", help="embedded: opcua, a PLC client triggers the station through its "
+                                                   "OPC UA server; direct, the line triggers the agent")] = "opcua",
+    opcua_port: Annotated[int, typer.Option("--opcua-port", help="embedded, --plc opcua: the station's port")] = 4840,
 ) -> None:
     """Run the API (uvicorn); with --embedded the whole service on this machine, nothing to install."""
     if embedded:
-        raise typer.Exit(run_embedded(host, port, jph, data_dir or Path(os.environ.get("WHEELARCH_DATA_DIR", "data"))))
+        if plc not in ("direct", "opcua"):
+            fail(f"--plc is direct or opcua, not '{plc}'")
+        raise typer.Exit(run_embedded(host, port, jph, data_dir or Path(os.environ.get("WHEELARCH_DATA_DIR", "data")),
+                                      plc, opcua_port))
     import uvicorn
 
     uvicorn.run("backend.app:app_from_environment", factory=True, host=host, port=port, log_level="warning")
@@ -199,6 +205,7 @@ def _simulate_opcua(url: str, key: str, admin_password: str | None, jph: float, 
 
     if not admin_password:
         fail("--plc opcua logs the PLC in as admin: give --admin-password (or run where credentials.json is)")
+    signal.signal(signal.SIGTERM, signal.default_int_handler)  # stopped like Ctrl-C: station and PLC close cleanly
     try:
         report = asyncio.run(run_plc_line(url, key, admin_token(url, admin_password), admin_password,
                                           _settings().data_dir, port, cars, interval_s=3600.0 / jph,
@@ -228,8 +235,9 @@ def _wait_ready(url: str, procs: list[subprocess.Popen], timeout_s: float = 60.0
     return False
 
 
-def run_embedded(host: str, port: int, jph: float, data_dir: Path) -> int:
-    """Migrate, seed, then run API, worker and line as child processes until Ctrl-C."""
+def run_embedded(host: str, port: int, jph: float, data_dir: Path, plc: str = "opcua", opcua_port: int = 4840) -> int:
+    """Migrate, seed, then run API, worker and line (with --plc opcua: the station's OPC UA server and
+    a PLC client triggering it) as child processes until Ctrl-C."""
     from backend.line import render_line_set
     from backend.seed import read_credentials
 
@@ -251,11 +259,14 @@ def run_embedded(host: str, port: int, jph: float, data_dir: Path) -> int:
         _stop(procs)
         return 1
     # the key through the environment: a command line is readable by every user of the machine (ps)
-    procs.append(subprocess.Popen(exe + ["line", "simulate", "--url", url, "--jph", str(jph),
-                                         "--spool", str(data_dir / "spool")], env={**env, "WHEELARCH_LINE_KEY": creds["line_key"]}))
+    procs.append(subprocess.Popen(exe + ["line", "simulate", "--url", url, "--jph", str(jph), "--spool",
+                                         str(data_dir / "spool"), "--plc", plc, "--opcua-port", str(opcua_port)],
+                                  env={**env, "WHEELARCH_LINE_KEY": creds["line_key"]}))
+    trigger = (f"a simulated PLC triggers TWIN-1 over OPC UA (opc.tcp://127.0.0.1:{opcua_port}, OPC 40100-1)"
+               if plc == "opcua" else "a simulated line triggers TWIN-1's agent")
     typer.echo(f"\nwheelarch is running at {url}  (dashboard {url}/ui/, API docs {url}/docs)\n"
                f"admin user: admin  password: {creds['admin']['password']}  (also in {data_dir / 'credentials.json'})\n"
-               f"a simulated line posts twin cars at {jph:g} JPH; Ctrl-C stops everything\n")
+               f"{trigger}: twin cars at {jph:g} JPH; Ctrl-C stops everything\n")
     stop = {"now": False}
 
     def _on_signal(signum, _frame):

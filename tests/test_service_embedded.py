@@ -22,8 +22,9 @@ def test_embedded_service_measures_the_line_cars_and_stops_cleanly(tmp_path):
     data_dir = tmp_path / "data"
     env = {k: v for k, v in os.environ.items() if not k.startswith("WHEELARCH_") or k == "WHEELARCH_CACHE_DIR"}
     log = open(tmp_path / "embedded.log", "wb")  # the child's log, closed in finally  # noqa: SIM115
+    opcua_port = free_port()
     proc = subprocess.Popen([sys.executable, "-m", "wheelarch.cli", "serve", "--embedded", "--port", str(port),
-                             "--data-dir", str(data_dir), "--jph", "1800"],
+                             "--data-dir", str(data_dir), "--jph", "1800", "--opcua-port", str(opcua_port)],
                             cwd=REPO, env=env, stdout=log, stderr=subprocess.STDOUT)
     try:
         url = f"http://127.0.0.1:{port}"
@@ -60,6 +61,9 @@ def test_embedded_service_measures_the_line_cars_and_stops_cleanly(tmp_path):
     output = (tmp_path / "embedded.log").read_text(errors="replace")
     assert rc == 0, output[-3000:]
     assert f"http://127.0.0.1:{port}" in output and creds["admin"]["password"] in output
+    # make run's line is the PLC's: the cars came in through the station's OPC UA server
+    assert f"opc.tcp://127.0.0.1:{opcua_port}" in output
+    assert (data_dir / "opcua" / "server-cert.der").exists() and any((data_dir / "opcua" / "pki" / "trusted").iterdir())
     # every child is gone: nothing listens on the port (SO_REUSEADDR: closed connections may linger)
     with socket.socket() as s:
         s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
