@@ -5,6 +5,8 @@ and an engineer's recipe and calibration edits each making a new version. Shown 
 
 from __future__ import annotations
 
+from decimal import ROUND_HALF_UP, Decimal
+
 import json
 from datetime import datetime
 
@@ -43,6 +45,12 @@ def open_as(chromium, api_server, tokens, role: str, route: str = "live"):
     log_in(page, api_server, *PASSWORDS[role], route=route)
     page.js_errors = errors
     return page
+
+
+def fixed(value: float, digits: int) -> str:
+    """What the dashboard's Number.toFixed shows: the exact binary value rounded half away from zero
+    (Python's format rounds an exact half to even: 11.125 gives 11.12 there, 11.13 here)."""
+    return str(Decimal(value).quantize(Decimal(1).scaleb(-digits), rounding=ROUND_HALF_UP))
 
 
 def shown(page, selector: str) -> list[tuple[float, str]]:
@@ -97,7 +105,7 @@ def test_live_view_updates_when_a_car_is_stored(chromium, api_server, service_se
         assert deviation[0] == w["deviation_mm"] and float(deviation[1]) == round(w["deviation_mm"], 3)
         assert page.inner_text(f"{tile} [data-field=verdict]") == w["verdict"]
         assert [v for v, _ in shown(page, f"{tile} [data-field=hub]")] == w["hub_center_px"]
-    assert shown(page, "[data-field=cycle]") == [(insp["cycle_time_s"], f"{insp['cycle_time_s']:.2f}")]
+    assert shown(page, "[data-field=cycle]") == [(insp["cycle_time_s"], fixed(insp["cycle_time_s"], 2))]
     assert page.inner_text("[data-field=car-verdict]") == insp["verdict"]
     # the thumbnails are the API's annotated frames, scaled down; a click zooms to the full frame
     page.wait_for_function("() => [...document.querySelectorAll('.tile img.thumb')].every(i => i.naturalWidth === 480)")
@@ -117,7 +125,7 @@ def test_live_view_updates_when_a_car_is_stored(chromium, api_server, service_se
 
 def height_with_u(w: dict) -> list[tuple[float, str]]:
     """A height as the dashboard shows it, with its U: "808.620 ± 0.050 mm"."""
-    return [(w["arch_height_mm"], f"{w['arch_height_mm']:.3f}"), (w["uncertainty_mm"], f"{w['uncertainty_mm']:.3f}")]
+    return [(w["arch_height_mm"], fixed(w["arch_height_mm"], 3)), (w["uncertainty_mm"], fixed(w["uncertainty_mm"], 3))]
 
 
 def test_spc_chart_highlights_and_names_the_planted_violation(chromium, api_server, tokens, spc_series):
@@ -135,7 +143,7 @@ def test_spc_chart_highlights_and_names_the_planted_violation(chromium, api_serv
         assert shown(page, f"[data-stat={stat}]") == [(value, f"{value:.{digits}f}")], stat
     for index in ("cp", "cpk", "pp", "ppk", "cpm"):
         value, text = shown(page, f"#capability tr[data-index={index}]")[0]
-        assert value == doc["capability"][index]["value"] and text == f"{value:.3f}"
+        assert value == doc["capability"][index]["value"] and text == fixed(value, 3)
     assert page.query_selector("#freeze-baseline") is not None  # an engineer may freeze limits
     page.screenshot(path=str(SHOTS / "spc-imr.png"), full_page=True)
     page.select_option("select[name=chart]", "xbar-r")
@@ -145,7 +153,7 @@ def test_spc_chart_highlights_and_names_the_planted_violation(chromium, api_serv
     page.wait_for_selector("[data-ready=true]")
     xbar = api(api_server, tokens, "/spc/DASH/FL", chart="xbar-r", subgroup="5")
     assert page.evaluate("() => document.getElementById('chart-dispersion').data[0].name") == "R"
-    assert shown(page, "[data-stat=center]") == [(xbar["center"], f"{xbar['center']:.4f}")]
+    assert shown(page, "[data-stat=center]") == [(xbar["center"], fixed(xbar["center"], 4))]
     page.screenshot(path=str(SHOTS / "spc-xbar-r.png"), full_page=True)
     assert not page.js_errors
 
@@ -241,9 +249,9 @@ def test_gauge_study_report_states_the_api_figures(chromium, api_server, service
                    "gauge?model=DGRR&position=RL&vin=DGRRCAR1&reference=350&by=station")
     page.wait_for_selector("#gage-rr")
     for stat in ("cg", "cgk"):
-        assert shown(page, f"#type1 [data-stat={stat}]") == [(type1[stat], f"{type1[stat]:.2f}")]
+        assert shown(page, f"#type1 [data-stat={stat}]") == [(type1[stat], fixed(type1[stat], 2))]
     value, text = shown(page, "#gage-rr tr[data-component=gage_rr]")[-1]  # % of tolerance, the verdict's figure
-    assert value == grr["percent_tolerance"]["gage_rr"] and text == f"{value:.2f}"
+    assert value == grr["percent_tolerance"]["gage_rr"] and text == fixed(value, 2)
     assert grr["verdict"] in page.inner_text("#gage-rr")
     page.screenshot(path=str(SHOTS / "gauge.png"), full_page=True)
     assert not page.js_errors
