@@ -69,6 +69,37 @@ def test_same_idempotency_key_returns_the_same_inspection(client, service_app, t
     assert counts(service_app) == before
 
 
+def test_a_key_committed_by_a_concurrent_request_is_answered_from_the_database(client, service_app, twin_car,
+                                                                                station_headers, monkeypatch):
+    """The race the unique (station, key) constraint settles: the lookup before storing misses the
+    other request's car, the commit fails on the constraint, and the car stored under the key is
+    answered instead (200, the same id; 409 when the request differs). Nothing is stored twice."""
+    from backend import inspections
+
+    data, files = car_form(twin_car, vin="WTWINRACE0000001", captured_at="2026-12-16T08:02:00Z")
+    first = post(client, station_headers, data, files, key="race-1")
+    assert first.status_code == 202, first.text
+    before = counts(service_app)[:2]
+    real = inspections.find_by_key
+    missed = []
+
+    def concurrent_not_yet_seen(db, station_id, key):
+        if not missed:  # the first lookup runs before the other request's commit is visible
+            missed.append(key)
+            return None
+        return real(db, station_id, key)
+
+    monkeypatch.setattr(inspections, "find_by_key", concurrent_not_yet_seen)
+    again = post(client, station_headers, data, files, key="race-1")
+    assert missed == ["race-1"]
+    assert again.status_code == 200 and again.json()["id"] == first.json()["id"], again.text
+    missed.clear()
+    differs = post(client, station_headers, dict(data, vin="WTWINRACE0000002"), files, key="race-1")
+    assert missed == ["race-1"]
+    assert differs.status_code == 409 and differs.json()["code"] == "idempotency_key_reused"
+    assert counts(service_app)[:2] == before
+
+
 def _png(width: int, height: int) -> bytes:
     return cv2.imencode(".png", np.zeros((height, width), np.uint8))[1].tobytes()
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import cv2
 import numpy as np
 import pytest
@@ -86,9 +88,15 @@ def test_extrinsics_from_a_fixture_board(twin_camera, twin_intrinsics):
     assert res.rms_px <= 0.2
 
 
-@pytest.mark.skipif(not CHESSBOARD_DIR.is_dir(), reason="shared calibration photographs not present")
+def shared_photos(folder: Path, pattern: str) -> list[Path]:
+    """The shared photographs, which every checkout has beside it: missing, the test fails, never skips."""
+    photos = sorted(folder.glob(pattern))
+    assert photos, f"{folder}: no {pattern} (the repository must sit beside ../shared, as on CI)"
+    return photos
+
+
 def test_real_chessboard_photographs():
-    views = [(p.name, cv2.imread(str(p), cv2.IMREAD_GRAYSCALE)) for p in sorted(CHESSBOARD_DIR.glob("left*.jpg"))]
+    views = [(p.name, cv2.imread(str(p), cv2.IMREAD_GRAYSCALE)) for p in shared_photos(CHESSBOARD_DIR, "left*.jpg")]
     res = calibrate_intrinsics(views, BoardSpec("chessboard", 6, 9, 1.0))
     assert res.accepted
     assert res.rms_px <= CHESSBOARD_REFERENCE_RMS
@@ -98,11 +106,10 @@ def test_real_chessboard_photographs():
 
 
 
-@pytest.mark.skipif(not CIRCLES_DIR.is_dir(), reason="shared calibration photographs not present")
 def test_real_circle_grid_photographs():
     # 10 x 10 "modified" grid whose origin dot is about one spacing across: it must be measured,
     # not cost the view (it did in 8 of 10 views with a window sized for the small dots)
-    views = [(p.name, cv2.imread(str(p))) for p in sorted(CIRCLES_DIR.glob("*.png"))]
+    views = [(p.name, cv2.imread(str(p))) for p in shared_photos(CIRCLES_DIR, "*.png")]
     res = calibrate_intrinsics(views, BoardSpec("circles", 10, 10, 25.4))
     assert res.accepted and res.rms_px <= CIRCLES_REFERENCE_RMS
     assert len(res.views) >= 9
@@ -123,14 +130,13 @@ def test_correction_fit_rejects_outliers():
         fit_correction(raw[:50], true[:50])
 
 
-@pytest.mark.skipif(not CHESSBOARD_DIR.is_dir(), reason="shared calibration photographs not present")
 def test_cli_intrinsics(tmp_path):
     from typer.testing import CliRunner
 
     from wheelarch.cli import app
 
     out = tmp_path / "intrinsics.json"
-    images = [str(p) for p in sorted(CHESSBOARD_DIR.glob("left*.jpg"))]
+    images = [str(p) for p in shared_photos(CHESSBOARD_DIR, "left*.jpg")]
     result = CliRunner().invoke(app, ["calibrate", "intrinsics", "--board", "chessboard", "--rows", "6", "--cols", "9",
                                       "--pitch-mm", "1", *images, "--json", str(out)])
     assert result.exit_code == 0, result.output

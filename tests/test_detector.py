@@ -305,13 +305,16 @@ def test_the_default_localiser_with_its_photo_second_stage_answers_as_the_shippe
 
 def test_the_default_localiser_finds_a_real_wheel_the_shipped_model_is_not_sure_of():
     """A van's steel wheel with a hubcap, photographed (1_004, never trained on): the shipped
-    model scores its rim 0.2, below the 0.5 it must reach; its photographs' second stage finds it."""
+    model alone scored its rim 0.2, below the 0.5 it must reach (a known limit in
+    docs/detector.md, printed here, not required: a better model must not fail this test); the
+    cascade the localiser runs finds it."""
     grey = cv2.imread(str(SHARED / "data" / "wheels" / "1_004.jpg"), cv2.IMREAD_GRAYSCALE)
     label = (SHARED / "data" / "wheels" / "1_004.txt").read_text()
     truth = parse_yolo_label(label, grey.shape[1], grey.shape[0], "1_004.txt")
     alone = make_localiser("detector", second_stage=None).detector.detect(grey, min_peak=0.5, one_rim=True)
     default = make_localiser("detector").detector.detect(grey, min_peak=0.5, one_rim=True)
-    assert not len(alone[1]) or box_iou(alone[0], truth).max() < 0.5
+    alone_found = bool(len(alone[1])) and box_iou(alone[0], truth).max() >= 0.5
+    print(f"1_004.jpg: the shipped model alone {'finds' if alone_found else 'misses'} the rim")
     assert default[1][0] >= 0.5 and box_iou(default[0][:1], truth).max() >= 0.5
     # a model of the plant's own runs alone unless a second stage is named
     assert isinstance(make_localiser("detector", DEFAULT_DETECTOR_MODEL).detector, HubDetector)

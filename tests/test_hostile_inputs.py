@@ -3,6 +3,8 @@ the API but cannot be measured is stored as a rejection with a reason."""
 
 from __future__ import annotations
 
+import hashlib
+
 import cv2
 import numpy as np
 import pytest
@@ -140,6 +142,42 @@ def test_a_frame_the_api_takes_but_the_pipeline_cannot_measure_is_stored_as_a_re
     for pos in ("FL", "RR"):
         assert wheels[pos]["status"] == "rejected" and wheels[pos]["reason"] and wheels[pos]["arch_height_mm"] is None
     assert wheels["FR"]["status"] == "ok"
+
+
+@pytest.mark.parametrize("harm", ["missing", "damaged"])
+def test_a_stored_frame_gone_or_damaged_on_disk_fails_the_inspection_with_its_event(
+        harm, client, tokens, twin_car, service_app, service_settings, monkeypatch):
+    """The worker's failure path: a frame file deleted, or changed under its checksum, after the
+    API stored it. The inspection is marked failed with the reason, an inspection.failed event is
+    stored, and no wheel result is written."""
+    from sqlalchemy import select
+
+    from backend.models import Event, WheelResult
+    from backend.storage import FrameStore
+    from workers import tasks
+
+    data, files = car_form(twin_car, vin=f"WHOSTILEDISK{harm[:4].upper()}")
+    image = cv2.imread(str(twin_car["FL"][0]), cv2.IMREAD_UNCHANGED)
+    # the same pixels written at another compression: bytes, and so a stored file, of this test's own
+    own = cv2.imencode(".png", image, [cv2.IMWRITE_PNG_COMPRESSION, 2 if harm == "missing" else 4])[1].tobytes()
+    files = [(p, ("own.png", own, "image/png")) if p == "FL" else (p, part) for p, part in files]
+    posted = client.post("/api/v1/inspections", data=data, files=files, headers=bearer(tokens["station"]))
+    assert posted.status_code == 202, posted.text
+    store = FrameStore(service_settings.frames_dir)
+    path = store.path(hashlib.sha256(own).hexdigest())
+    if harm == "missing":
+        path.unlink()
+    else:
+        path.write_bytes(own[:-100] + bytes(100))
+    monkeypatch.setattr(tasks, "_sessions", service_app.state.sessions)
+    assert tasks.process_inspection(posted.json()["id"], store) == []
+    doc = client.get(f"/api/v1/inspections/{posted.json()['id']}", headers=bearer(tokens["viewer"])).json()
+    assert doc["status"] == "failed" and doc["wheels"] == []
+    assert ("No such file" if harm == "missing" else "does not match its checksum") in doc["error"]
+    with service_app.state.sessions() as db:
+        events = db.scalars(select(Event).where(Event.inspection_id == doc["id"])).all()
+        assert [e.kind for e in events] == ["inspection.failed"] and events[0].payload["error"] == doc["error"]
+        assert db.scalars(select(WheelResult).where(WheelResult.inspection_id == doc["id"])).first() is None
 
 
 def test_a_text_field_of_megabytes_is_refused(client, tokens, twin_car):

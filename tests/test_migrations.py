@@ -49,3 +49,51 @@ def test_models_and_migrations_agree(empty_database):
         diff = compare_metadata(MigrationContext.configure(conn), Base.metadata)
     engine.dispose()
     assert diff == []
+
+
+def test_upgrade_over_rows_keeps_every_row_and_makes_keys_per_station(empty_database):
+    """0006 copies `inspections` on SQLite (batch mode): every row that refers to it must survive
+    (with foreign keys enforced, dropping the old table deleted them by ON DELETE CASCADE). After
+    it, one Idempotency-Key may be used by two stations, and by one station once."""
+    import sqlalchemy as sa
+    from datetime import datetime
+
+    upgrade(empty_database, "0005")
+    engine = create_engine(empty_database)
+    meta = sa.MetaData()
+    meta.reflect(engine)
+    t, now = meta.tables, datetime(2026, 12, 1, 8, 0, 0)
+    doc = {"format": "wheelarch.vehicle_model/1", "code": "M", "name": "m", "body": "", "rim_diameter_mm": 431.8,
+           "lip_offset_mm": 30.0, "nominal_mm": {"FL": 765.0}, "tolerance_mm": 1.0, "process_tolerance_mm": 10.0}
+
+    def inspection(ident: str, station: str, key: str) -> dict:
+        return {"id": ident, "vin": "V", "model_code": "M", "recipe_id": 1, "station_id": station, "captured_at": now,
+                "status": "done", "verdict": "OK", "idempotency_key": key, "request_sha256": "0" * 64,
+                "submitted_by": "t", "submitted_at": now}
+
+    with engine.begin() as conn:
+        conn.execute(t["vehicle_model_versions"].insert(), [{"id": 1, "code": "M", "version": 1, "doc": doc,
+                                                              "retired": False, "created_at": now, "created_by": "t"}])
+        conn.execute(t["stations"].insert(), [{"id": 1, "station_id": "S1", "created_at": now}])
+        conn.execute(t["calibrations"].insert(), [{"id": 1, "station_pk": 1, "position": "FL", "version": 1,
+                                                   "camera": {}, "created_at": now, "created_by": "t"}])
+        conn.execute(t["inspections"].insert(), [inspection(f"i{k}", "S1", f"key-{k}") for k in range(3)])
+        conn.execute(t["frames"].insert(), [{"inspection_id": f"i{k}", "position": "FL", "index": 0, "sha256": "0" * 64,
+                                             "size_bytes": 1, "media_type": "image/png", "calibration_id": 1}
+                                            for k in range(3)])
+        conn.execute(t["wheel_results"].insert(), [
+            {"inspection_id": f"i{k}", "position": "FL", "model_code": "M", "status": "ok", "verdict": "OK",
+             "arch_height_mm": 765.2, "nominal_mm": 765.0, "tolerance_mm": 1.0, "process_tolerance_mm": 10.0,
+             "deviation_mm": 0.2, "timings_ms": {}, "quality": {}, "recipe_id": 1, "calibration_id": 1,
+             "measured_at": now} for k in range(3)])
+    engine.dispose()
+
+    upgrade(empty_database)
+    engine = create_engine(empty_database)
+    with engine.begin() as conn:
+        for table in ("inspections", "frames", "wheel_results"):
+            assert conn.execute(sa.text(f"SELECT count(*) FROM {table}")).scalar() == 3, table
+        conn.execute(t["inspections"].insert(), [inspection("i-other", "S2", "key-0")])  # another station's
+    with pytest.raises(sa.exc.IntegrityError), engine.begin() as conn:
+        conn.execute(t["inspections"].insert(), [inspection("i-again", "S1", "key-0")])
+    engine.dispose()

@@ -216,3 +216,24 @@ def test_laplacian_selection_keeps_sharp_and_drops_blurred_frames(paper_measured
     none, per_frame = measure_wheel_paper([blurred, blurred], prep, model, pos, localiser=detector)
     assert none.reason == "no_usable_frame" and none.arch_height_mm is None
     assert all(m.reason == "blurred" for m in per_frame)
+
+
+def test_mser_disc_keeps_no_region_smaller_than_its_share_of_the_box():
+    """MSER's min_area is 0.2 % of the box (MSER_MIN_AREA_FRACTION): four 15 x 15 px specks beside a
+    synthetic hub disc add no region, and the disc is found where it is drawn. (When the call lost
+    its arguments, OpenCV's default min_area of 60 px let the specks in: 34 regions, not 10.)"""
+    from workers.vision.paper import mser_hub_disc
+
+    def scene(specks: bool) -> np.ndarray:
+        image = np.full((700, 700), 50, np.uint8)
+        cv2.circle(image, (350, 350), 150, 200, -1)
+        if specks:
+            for x, y in ((120, 120), (560, 130), (130, 560), (570, 570)):
+                image[y:y + 15, x:x + 15] = 200
+        return cv2.GaussianBlur(image, (5, 5), 1.0)
+
+    box = (50, 50, 650, 650)
+    plain, speckled = mser_hub_disc(scene(False), box, 150.0), mser_hub_disc(scene(True), box, 150.0)
+    assert speckled.regions == plain.regions
+    assert speckled.centre == pytest.approx((350.0, 350.0), abs=0.5)
+    assert speckled.radius_px == pytest.approx(150.0, abs=2.0)

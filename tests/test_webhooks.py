@@ -24,6 +24,26 @@ def test_signature_matches_the_standard_webhooks_example():
     assert not verify(secret, headers, '{"test": 2432232314}', now=1614265330 + 3600)  # replayed late
 
 
+@pytest.mark.parametrize("case", ["wrong_secret", "future_timestamp", "no_signature", "no_id", "no_timestamp",
+                                  "timestamp_not_a_number", "signature_of_another_message"])
+def test_a_receiver_refuses_what_the_sender_did_not_sign_now(case):
+    """verify() as a receiver runs it: the right message passes, and each of these fails."""
+    secret, body, ts = "whsec_MfKQ9r8GKYqrTwjUPD8ILPZIo2LaLaSw", '{"event": "inspection.completed"}', 1_800_000_000
+    good = {"webhook-id": "msg_1", "webhook-timestamp": str(ts), "webhook-signature": sign(secret, "msg_1", ts, body)}
+    assert verify(secret, good, body, now=ts + 1)
+    bad = {
+        "wrong_secret": dict(good, **{"webhook-signature": sign("whsec_" + "A" * 32, "msg_1", ts, body)}),
+        "future_timestamp": dict(good, **{"webhook-timestamp": str(ts + 3600),
+                                          "webhook-signature": sign(secret, "msg_1", ts + 3600, body)}),
+        "no_signature": {k: v for k, v in good.items() if k != "webhook-signature"},
+        "no_id": {k: v for k, v in good.items() if k != "webhook-id"},
+        "no_timestamp": {k: v for k, v in good.items() if k != "webhook-timestamp"},
+        "timestamp_not_a_number": dict(good, **{"webhook-timestamp": "soon"}),
+        "signature_of_another_message": dict(good, **{"webhook-id": "msg_2"}),
+    }[case]
+    assert not verify(secret, bad, body, now=ts + 1)
+
+
 @pytest.fixture
 def subscribe(client, tokens, service_app):
     made = []
