@@ -113,11 +113,11 @@ def simulate(url: str, keys: dict[str, str], jph: float, duration_s: float, spoo
 
     def station_line(station: str, agent: Agent, offset_s: float, rng: random.Random) -> None:
         # each station its own draws: threads sharing one generator would make a run unrepeatable
-        interval = 3600.0 / jph
-        next_at = time.monotonic() + offset_s
-        end = time.monotonic() + duration_s
-        while not stop.is_set() and next_at < end:
-            stop.wait(max(0.0, next_at - time.monotonic()))
+        # car k is due offset + k * interval after the start, and is triggered if that is within
+        # duration_s: how many cars a run has follows from its figures, never from how fast it went
+        interval, start, k = 3600.0 / jph, time.monotonic(), 0
+        while not stop.is_set() and offset_s + k * interval < duration_s:
+            stop.wait(max(0.0, start + offset_s + k * interval - time.monotonic()))
             model, index = rng.choice(camera.cars())
             vin = twin_vin(rng)
             bad = rng.random() < bad_fraction
@@ -128,7 +128,7 @@ def simulate(url: str, keys: dict[str, str], jph: float, duration_s: float, spoo
                      f" spooled #{car.meta['sequence']}")
             except CaptureError as exc:
                 echo(f"line: {station} {vin}: {exc}")
-            next_at += interval
+            k += 1
 
     threads = [threading.Thread(target=station_line, daemon=True,
                                 args=(s, a, k * 3600.0 / jph / len(agents), random.Random(seed + k)))

@@ -22,7 +22,9 @@ def test_two_stations_post_twin_cars_through_their_agents(tmp_path):
         assert set(keys) == {"TWIN-1", "TWIN-2"}
         report = simulate(stack.url, keys, jph=1800, duration_s=5.0, spool_root=tmp_path, bad_fraction=0.5,
                           drain_s=60, echo=lambda m: None)
-        assert report["triggered"] >= 4 and report["sent"] == report["triggered"] and report["spooled"] == 0
+        # cars due at 0, 2, 4 s (TWIN-1) and 1, 3 s (TWIN-2) within 5 s, however slow the machine
+        assert {s: st["triggered"] for s, st in report["stations"].items()} == {"TWIN-1": 3, "TWIN-2": 2}
+        assert report["sent"] == report["triggered"] == 5 and report["spooled"] == 0
         with stack.sessions() as db:
             per_station = {s: n for s, n in db.execute(select(Inspection.station_id, func.count()).group_by(Inspection.station_id))}
             models = set(db.scalars(select(Inspection.model_code)))
