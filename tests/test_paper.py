@@ -237,3 +237,20 @@ def test_mser_disc_keeps_no_region_smaller_than_its_share_of_the_box():
     assert speckled.regions == plain.regions
     assert speckled.centre == pytest.approx((350.0, 350.0), abs=0.5)
     assert speckled.radius_px == pytest.approx(150.0, abs=2.0)
+
+
+def test_mser_disc_without_a_region_inside_the_box_is_rejected_with_its_reason():
+    """A flat box has no MSER region; one whose only region is cut by the box edge (the tyre, the
+    well) has none inside it: both are mser_no_region, with what was found."""
+    from workers.vision.paper import mser_hub_disc
+    from workers.vision.result import Rejected
+
+    flat = np.full((400, 400), 90, np.uint8)
+    with pytest.raises(Rejected) as none:
+        mser_hub_disc(flat, (50, 50, 350, 350), 100.0)
+    edge = flat.copy()
+    cv2.circle(edge, (60, 200), 80, 220, -1)  # cut by the box's left edge
+    with pytest.raises(Rejected) as cut:
+        mser_hub_disc(cv2.GaussianBlur(edge, (5, 5), 1.0), (50, 50, 350, 350), 100.0)
+    assert none.value.reason == cut.value.reason == "mser_no_region"
+    assert "none inside the hub box" in cut.value.detail

@@ -383,3 +383,28 @@ def test_the_foot_of_a_sharp_lip_is_not_taken_for_a_band_hiding_it():
     result, car = _measured_set_frame(1, "field", "FL", "C", 4)
     assert car.paint_name == "silver" and car.lip_band_gain > 1.0
     assert result.ok and abs(result.arch_height_mm - car.arch_height_mm) <= min(0.1, result.uncertainty_mm)
+
+
+@pytest.mark.parametrize("off_mm", [25.0, -25.0])
+def test_a_car_standing_off_its_place_is_refused_not_measured(measured, off_mm):
+    """The camera's pose 25 mm off along Y (as if the car stood that far from its place): the rim is
+    fitted cleanly, but its wheel plane lies beyond HUB_LATERAL_LIMIT_MM (15) from nominal."""
+    results, prepared = measured
+    line, image, _ = results[0]
+    cam = prepared[line["camera"]].camera
+    shifted = dataclasses.replace(cam, t=cam.t + cam.R @ np.array([0.0, off_mm, 0.0]))
+    r = measure_frame(image, prepare_camera(shifted), MODELS[line["model"]], line["camera"])
+    assert (r.status, r.reason) == ("rejected", "hub_unexpected_position") and r.arch_height_mm is None
+    plane_y = float(r.detail.split("wheel plane at Y ")[1].split(" mm")[0])
+    assert plane_y == pytest.approx(-off_mm, abs=3.0)
+
+
+def test_a_lip_above_the_top_of_the_image_is_out_of_view(measured):
+    """A recipe whose nominal height lies 600 mm above the car's: the search line leaves the image
+    before it reaches the nominal, which is said, not searched for below it."""
+    results, prepared = measured
+    line, image, _ = results[0]
+    model = MODELS[line["model"]]
+    high = dataclasses.replace(model, nominal_mm={pos: h + 600.0 for pos, h in model.nominal_mm.items()})
+    r = measure_frame(image, prepared[line["camera"]], high, line["camera"])
+    assert (r.status, r.reason) == ("rejected", "lip_out_of_view") and "the image ends" in r.detail
