@@ -59,7 +59,8 @@ def test_posted_car_is_measured_stored_and_pushed_to_the_mes(client, tokens, twi
             decision = decide(w["arch_height_mm"], w["uncertainty_mm"], w["nominal_mm"], w["process_tolerance_mm"],
                               w["tolerance_mm"])
             assert (w["verdict"], w["verdict_reason"]) == (decision.verdict, decision.reason)
-            assert np.hypot(*np.subtract(w["hub_center_px"], truth["hub_center_px"])) < 2.0
+            # the pipeline's sub-pixel hub (0.15 px on the field frames, test_pipeline), not just near it
+            assert np.hypot(*np.subtract(w["hub_center_px"], truth["hub_center_px"])) < 0.3
             assert w["rim_radius_px"] > 0 and w["arch_point_px"] and w["timings_ms"]["decode"] > 0
             assert w["recipe_version"] == 1 and w["calibration_version"] == 1
         verdicts = [w["verdict"] for w in wheels.values()]
