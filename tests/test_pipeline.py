@@ -90,15 +90,17 @@ def test_frame_without_a_wheel(measured):
     frame = np.clip(rng.normal(120, 6, (1536, 2048)), 0, 255).astype(np.uint8)
     frame = cv2.GaussianBlur(frame, (0, 0), 1.0)
     r = _reject_reason(frame, measured)
-    assert r.reason in ("no_hub_found", "rim_edge_incomplete")
+    # the detector is not sure of anything, the classical search fits a circle to noise
+    assert r.reason == "rim_edge_incomplete" and "not a clean circle" in r.detail
 
 
 def test_blurred_frame(measured):
     results, _ = measured
     blurred = cv2.GaussianBlur(results[0][1], (0, 0), 9.0)
     r = _reject_reason(blurred, measured)
-    assert r.reason in ("blurred", "rim_edge_incomplete", "lip_ambiguous", "lip_not_found")
-    assert r.arch_height_mm is None
+    assert r.reason == "blurred" and r.arch_height_mm is None
+    sigma = float(r.detail.rsplit("sigma ", 1)[1].split(" px")[0])
+    assert sigma > 3.5  # MAX_EDGE_SIGMA_PX: the rim edge's own blur, measured (7.1 px here)
 
 
 def test_wrong_frame_size(measured):
