@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CHROMIUM := /usr/bin/chromium
 
-.PHONY: run test lint setup demo bench clean
+.PHONY: run test test-fast lint setup demo bench clean
 
 setup: $(STAMP)
 
@@ -29,6 +29,10 @@ demo: setup
 
 test: setup $(CHROMIUM)
 	$(BIN)/python -m pytest -q
+
+# The tests that need no service and no long render: the pipeline, the twin, SPC, files (about 2 min).
+test-fast: setup
+	$(BIN)/python -m pytest -q -m "not service and not slow"
 
 # Lint (pinned in pyproject's dev extras): ruff on everything, mypy on the measuring core and the
 # SPC statistics, and the one-way layers of [tool.importlinter].

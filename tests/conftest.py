@@ -7,6 +7,18 @@ from sim.catalog import MODELS
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared"
 
+# Tests that start the service or its parts (PostgreSQL, Redis, API, worker or browser processes)
+# beyond the fixtures of tests/service_support.py: marked `service`, which `make test-fast` leaves out.
+SERVICE_MODULES = {"test_dashboard_browser", "test_faults", "test_line", "test_metrology_service", "test_migrations",
+                   "test_opcua", "test_schemathesis", "test_service_e2e", "test_service_embedded",
+                   "test_master_service"}
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if "pg_database" in getattr(item, "fixturenames", ()) or item.module.__name__.rsplit(".", 1)[-1] in SERVICE_MODULES:
+            item.add_marker(pytest.mark.service)
+
 
 @pytest.fixture(scope="session")
 def field_set() -> tuple[Path, list[dict]]:

@@ -47,6 +47,7 @@ def twin_intrinsics(twin_views):
     return calibrate_intrinsics(twin_views, BOARD, refine="corrected")
 
 
+@pytest.mark.slow
 def test_twin_intrinsics_recover_the_camera(twin_intrinsics, twin_camera):
     res, K = twin_intrinsics, twin_camera.K
     assert res.accepted and res.rms_px <= 0.2
@@ -56,12 +57,14 @@ def test_twin_intrinsics_recover_the_camera(twin_intrinsics, twin_camera):
     assert all(reason for _, reason in res.rejected)
 
 
+@pytest.mark.slow
 def test_bias_correction_beats_the_plain_centroid(twin_views, twin_intrinsics, twin_camera):
     plain = calibrate_intrinsics(twin_views, BOARD, refine="centroid")
     fx = twin_camera.K[0, 0]
     assert abs(twin_intrinsics.K[0, 0] - fx) < abs(plain.K[0, 0] - fx)
 
 
+@pytest.mark.slow
 def test_unusable_views_are_rejected_with_a_reason(twin_views):
     blank = np.full_like(twin_views[0][1], 128)
     small = cv2.resize(twin_views[0][1], (1024, 768))
@@ -71,11 +74,13 @@ def test_unusable_views_are_rejected_with_a_reason(twin_views):
     assert reasons["small"].startswith("image_size_mismatch")
 
 
+@pytest.mark.slow
 def test_too_few_views_is_an_error(twin_views):
     with pytest.raises(CalibrationError, match="usable views"):
         calibrate_intrinsics(twin_views[:2], BOARD)
 
 
+@pytest.mark.slow
 def test_extrinsics_from_a_fixture_board(twin_camera, twin_intrinsics):
     R_wb, t_wb = fixture_pose(twin_camera, BOARD)  # upright in the wheel plane, centred 520 mm up
     image = render_board(twin_camera, BOARD, R_wb, t_wb, np.random.default_rng(99))

@@ -47,6 +47,7 @@ def self_calibrated_station(tmp_path_factory) -> Path:
     return station_path
 
 
+@pytest.mark.slow
 def test_self_calibrated_station_is_close_to_the_truth(self_calibrated_station):
     truth, calibrated = default_station(), load_station(self_calibrated_station)
     assert set(calibrated.cameras) == set(POSITIONS)
@@ -56,6 +57,7 @@ def test_self_calibrated_station_is_close_to_the_truth(self_calibrated_station):
         assert np.abs(c.centre_world - t.centre_world).max() <= 0.5, position
 
 
+@pytest.mark.slow
 def test_self_calibrated_station_keeps_the_field_accuracy(self_calibrated_station, field_set):
     truth_path, lines = field_set
     station = load_station(self_calibrated_station)

@@ -452,6 +452,7 @@ def test_a_model_initialised_from_its_onnx_file_computes_the_same_maps():
     assert np.abs(scores.numpy() - want[0]).max() < 1e-5 and np.abs(boxes.numpy() - want[1]).max() < 1e-3
 
 
+@pytest.mark.slow
 def test_a_few_training_steps_lower_the_loss_and_export_runs(field_set, tmp_path):
     from detector.train import ONNX_FILE, TrainConfig, train
 
@@ -467,6 +468,7 @@ def test_a_few_training_steps_lower_the_loss_and_export_runs(field_set, tmp_path
     assert boxes.shape[1] == 4 and len(boxes) == len(scores)
 
 
+@pytest.mark.slow
 def test_keep_last_runs_every_epoch_and_keeps_the_last_where_best_keeps_the_lowest_validation_loss(field_set,
                                                                                                     tmp_path):
     import torch

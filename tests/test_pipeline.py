@@ -189,6 +189,7 @@ def test_rim_edge_blur_follows_the_optics(seed, code):
         assert rim.edge_width_px == pytest.approx(np.hypot(blur_px, np.sqrt(1 / 12)), abs=0.12)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed, code", [(3, "C"), (11, "E")])
 def test_level_blur_is_the_optics_even_on_a_moving_car(seed, code):
     """A clipped lip is placed from the blur across level edges: the car's motion smears along
