@@ -190,8 +190,13 @@ def test_security_modes_users_and_roles(opcua_stack):
             await plc.prepare("A")
         return results, denied.value
 
+    async def read_all(plc: Plc):
+        return await plc.all_results()
+
+    # a viewer reads what an engineer reads (however many results earlier tests left), and may not operate
+    as_engineer = plc_run(opcua_stack, read_all)
     results, denied = plc_run(opcua_stack, read_only, user=VIEWER, mode="Sign")
-    assert denied.status == "BadUserAccessDenied" and results
+    assert denied.status == "BadUserAccessDenied" and results == as_engineer
     with pytest.raises(ua.UaStatusCodeError):
         plc_run(opcua_stack, read_only, user=("viewer-1", "wrong-password-0"))
     with pytest.raises(ua.UaStatusCodeError):
