@@ -193,10 +193,11 @@ def test_security_modes_users_and_roles(opcua_stack):
     async def read_all(plc: Plc):
         return await plc.all_results()
 
-    # a viewer reads what an engineer reads (however many results earlier tests left), and may not operate
-    as_engineer = plc_run(opcua_stack, read_all)
+    # a viewer reads every result an engineer read just before (however many earlier tests left;
+    # the worker may still be measuring their cars, so more may have come), and may not operate
+    as_engineer = {r.ResultId.Id for r in plc_run(opcua_stack, read_all)}
     results, denied = plc_run(opcua_stack, read_only, user=VIEWER, mode="Sign")
-    assert denied.status == "BadUserAccessDenied" and results == as_engineer
+    assert denied.status == "BadUserAccessDenied" and as_engineer <= {r.ResultId.Id for r in results}
     with pytest.raises(ua.UaStatusCodeError):
         plc_run(opcua_stack, read_only, user=("viewer-1", "wrong-password-0"))
     with pytest.raises(ua.UaStatusCodeError):
