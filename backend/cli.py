@@ -7,12 +7,20 @@ import signal
 import subprocess
 import sys
 import time
+from enum import Enum
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
 from wheelarch.console import fail
+
+
+class PlcMode(str, Enum):
+    """What triggers the simulated line's cars: the line itself, or a PLC client over OPC UA."""
+
+    direct = "direct"
+    opcua = "opcua"
 
 db_app = typer.Typer(no_args_is_help=True)
 
@@ -92,16 +100,15 @@ def serve(
     embedded: Annotated[bool, typer.Option("--embedded", help="SQLite, filesystem broker, API + worker + line")] = False,
     jph: Annotated[float, typer.Option("--jph", help="the simulated line's rate (embedded)")] = 60.0,
     data_dir: Annotated[Path | None, typer.Option("--data-dir", help="embedded: where the database, broker and frames live")] = None,
-    plc: Annotated[str, typer.Option("--plc", help="embedded: opcua, a PLC client triggers the station through its "
-                                                   "OPC UA server; direct, the line triggers the agent")] = "opcua",
+    plc: Annotated[PlcMode, typer.Option("--plc", help="embedded: opcua, a PLC client triggers the station through "
+                                                       "its OPC UA server; direct, the line triggers the agent")
+                   ] = PlcMode.opcua,
     opcua_port: Annotated[int, typer.Option("--opcua-port", help="embedded, --plc opcua: the station's port")] = 4840,
 ) -> None:
     """Run the API (uvicorn); with --embedded the whole service on this machine, nothing to install."""
     if embedded:
-        if plc not in ("direct", "opcua"):
-            fail(f"--plc is direct or opcua, not '{plc}'")
         raise typer.Exit(run_embedded(host, port, jph, data_dir or Path(os.environ.get("WHEELARCH_DATA_DIR", "data")),
-                                      plc, opcua_port))
+                                      plc.value, opcua_port))
     import uvicorn
 
     uvicorn.run("backend.app:app_from_environment", factory=True, host=host, port=port, log_level="warning")
@@ -149,8 +156,8 @@ def line_simulate(
     admin_password: Annotated[str | None, typer.Option("--admin-password", envvar="WHEELARCH_ADMIN_PASSWORD",
                                                        help="registers TWIN-2..N (default: credentials.json)")] = None,
     json_out: Annotated[Path | None, typer.Option("--json", help="write the counts here")] = None,
-    plc: Annotated[str, typer.Option("--plc", help="direct: the line triggers the agents; opcua: a PLC client "
-                                                   "triggers TWIN-1 through its OPC UA server")] = "direct",
+    plc: Annotated[PlcMode, typer.Option("--plc", help="direct: the line triggers the agents; opcua: a PLC client "
+                                                       "triggers TWIN-1 through its OPC UA server")] = PlcMode.direct,
     cars: Annotated[int, typer.Option("--cars", min=1, help="--plc opcua: how many cars")] = 1_000_000,
     opcua_port: Annotated[int, typer.Option("--opcua-port", help="--plc opcua: the station's OPC UA port")] = 4840,
 ) -> None:
@@ -166,9 +173,7 @@ def line_simulate(
     key = key or creds.get("line_key")
     if not key:
         fail("line simulate needs TWIN-1's station key (--key or WHEELARCH_LINE_KEY)")
-    if plc not in ("direct", "opcua"):
-        fail(f"--plc is direct or opcua, not '{plc}'")
-    if plc == "opcua":
+    if plc is PlcMode.opcua:
         raise typer.Exit(_simulate_opcua(url, key, admin_password or creds.get("admin", {}).get("password"), jph,
                                          cars, bad_frames, seed, opcua_port, json_out))
     keys = {"TWIN-1": key}

@@ -8,7 +8,7 @@ from collections.abc import Callable
 
 from sqlalchemy import delete, select
 from sqlalchemy.exc import IntegrityError
-from sqlalchemy.orm import Session, sessionmaker
+from sqlalchemy.orm import sessionmaker
 
 from backend.models import LoginFailure
 
@@ -44,24 +44,22 @@ class LoginThrottle:
             return self._count_failure(key, limit)
 
     def _count_failure(self, key: str, limit: int) -> bool:
-        with self.sessions() as db, db.begin():
-            return self._count(db, key, limit)
-
-    def _count(self, db: Session, key: str, limit: int) -> bool:
         now = self.clock()
         forget_before = now - max(self.window_s, self.max_lockout_s)
-        db.execute(delete(LoginFailure).where(LoginFailure.seen_at < forget_before, LoginFailure.locked_until < now))
-        row = db.scalars(select(LoginFailure).where(LoginFailure.key == key).with_for_update()).first()
-        if row is None:
-            row = LoginFailure(key=key, failures=[], locked_until=0.0, lockouts=0, seen_at=now)
-            db.add(row)
-        failures = [t for t in row.failures if t > now - self.window_s] + [now]
-        locked = len(failures) >= limit
-        if locked:
-            row.lockouts += 1
-            row.locked_until = now + min(self.lockout_s * 2 ** (row.lockouts - 1), self.max_lockout_s)
-            failures = []
-        row.failures, row.seen_at = failures, now
+        with self.sessions() as db, db.begin():
+            db.execute(delete(LoginFailure).where(LoginFailure.seen_at < forget_before,
+                                                  LoginFailure.locked_until < now))
+            row = db.scalars(select(LoginFailure).where(LoginFailure.key == key).with_for_update()).first()
+            if row is None:
+                row = LoginFailure(key=key, failures=[], locked_until=0.0, lockouts=0, seen_at=now)
+                db.add(row)
+            failures = [t for t in row.failures if t > now - self.window_s] + [now]
+            locked = len(failures) >= limit
+            if locked:
+                row.lockouts += 1
+                row.locked_until = now + min(self.lockout_s * 2 ** (row.lockouts - 1), self.max_lockout_s)
+                failures = []
+            row.failures, row.seen_at = failures, now
         return locked
 
     def succeeded(self, key: str) -> None:

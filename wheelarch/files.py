@@ -86,12 +86,8 @@ def check_image(data: bytes, expected_size: tuple[int, int] | None = None) -> No
     inflated (no unfiltering, no array), a JPEG is decoded to grey by libjpeg-turbo in strict mode;
     BMP and TIFF, which no station sends, are decoded."""
     kind, size = read_header(data, expected_size)
-    if kind == "png":
-        _check_png_data(data, size)
-    elif kind == "jpeg":
-        _check_jpeg_data(data, size)
-    else:
-        _decoded(data, kind)
+    if not _check_whole(data, kind, size):
+        _decoded(data, kind)  # BMP, TIFF: no check short of decoding them
 
 
 def decode_image(data: bytes, expected_size: tuple[int, int] | None = None, check_whole: bool = True) -> np.ndarray:
@@ -104,11 +100,21 @@ def decode_image(data: bytes, expected_size: tuple[int, int] | None = None, chec
     which costs a second inflate or decode: for bytes checked whole before (a stored frame, read
     back under its verified checksum)."""
     kind, size = read_header(data, expected_size)
-    if check_whole and kind == "png":
-        _check_png_data(data, size)
-    if check_whole and kind == "jpeg":
-        _check_jpeg_data(data, size)
+    if check_whole:
+        _check_whole(data, kind, size)
     return _decoded(data, kind)
+
+
+def _check_whole(data: bytes, kind: str, size: tuple[int, int]) -> bool:
+    """The whole-file check of a PNG or JPEG (ValueError when cut short or corrupt); False for a
+    format that has none."""
+    if kind == "png":
+        _check_png_data(data, size)
+    elif kind == "jpeg":
+        _check_jpeg_data(data, size)
+    else:
+        return False
+    return True
 
 
 def read_header(data: bytes, expected_size: tuple[int, int] | None = None) -> tuple[str, tuple[int, int]]:
@@ -193,9 +199,9 @@ def _check_png_data(data: bytes, size: tuple[int, int]) -> None:
     file_channels, decoded_channels, _ = _PNG_TYPES[colour_type]
     _check_length(len(data), width * height * decoded_channels)
     row_bytes = (width * file_channels * bit_depth + 7) // 8
-    # without interlacing, each row is a filter-type byte (0-4) and its samples
+    # without interlacing, each row is a filter-type byte (0-4) and its samples (interlaced: the
+    # passes' rows differ in length, and only the stream's end is checked)
     stride = 1 + row_bytes if interlace == 0 else None
-    expected = height * stride if stride is not None else None
     inflater, inflated, i, palette = zlib.decompressobj(), 0, 8, False
     while i + 12 <= len(data):
         length = int.from_bytes(data[i:i + 4], "big")
@@ -210,8 +216,8 @@ def _check_png_data(data: bytes, size: tuple[int, int]) -> None:
             try:
                 chunk = inflater.decompress(body, 1 << 20)
                 while chunk:
-                    if expected is not None and stride is not None:
-                        if inflated + len(chunk) > expected:
+                    if stride is not None:
+                        if inflated + len(chunk) > height * stride:
                             raise ValueError("PNG image data longer than its header says")
                         first = -inflated % stride  # the first row start within this piece
                         if np.frombuffer(chunk, np.uint8)[first::stride].max(initial=0) > 4:
@@ -223,7 +229,7 @@ def _check_png_data(data: bytes, size: tuple[int, int]) -> None:
         if kind == b"IEND":
             break
         i += 12 + length
-    if not inflater.eof or (expected is not None and inflated != expected):
+    if not inflater.eof or (stride is not None and inflated != height * stride):
         raise ValueError("truncated PNG (its image data ends before the last row)")
 
 

@@ -40,6 +40,8 @@ from backend.opcua.service import ServiceClient, service_role
 
 NODESET = Path(__file__).with_name("Opc.Ua.MachineVision.NodeSet2.xml")
 APP_URI = "urn:wheelarch:opcua:vision-system"
+# the trust list of client certificates, and where refused ones are kept, under <data dir>/opcua
+TRUSTED_DIR, REJECTED_DIR = Path("pki", "trusted"), Path("pki", "rejected")
 SECURITY_POLICIES = {"Sign": ua.SecurityPolicyType.Basic256Sha256_Sign,
                      "SignAndEncrypt": ua.SecurityPolicyType.Basic256Sha256_SignAndEncrypt}
 log = logging.getLogger("wheelarch.opcua")
@@ -123,7 +125,7 @@ class ClientCertificates:
     channel, so that needs no restart. `trust_any` turns the trust list off (commissioning)."""
 
     def __init__(self, folder: Path, trust_any: bool = False):
-        self.trusted, self.rejected, self.trust_any = folder / "pki" / "trusted", folder / "pki" / "rejected", trust_any
+        self.trusted, self.rejected, self.trust_any = folder / TRUSTED_DIR, folder / REJECTED_DIR, trust_any
         for d in (self.trusted, self.rejected):
             d.mkdir(parents=True, exist_ok=True)
 
@@ -149,7 +151,7 @@ class ClientCertificates:
 
 def trust_client_certificate(folder: Path, certificate: Path) -> Path:
     """Put a client's certificate (DER or PEM) on the server's trust list; returns where it went."""
-    trusted = folder / "pki" / "trusted"
+    trusted = folder / TRUSTED_DIR
     trusted.mkdir(parents=True, exist_ok=True)
     target = trusted / certificate.name
     target.write_bytes(certificate.read_bytes())

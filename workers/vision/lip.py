@@ -76,6 +76,8 @@ GUIDED_EVIDENCE, GUIDED_MIN_STEP_DN, GUIDED_BOOTSTRAP = 150.0, 0.3, 24
 # lines over the hub for whether an edge runs along another (_edge_along); a guided lip's place
 # less sure than this is no lip
 GUIDED_LINES, GUIDED_MAX_SE_MM = 160, 0.45
+# the blurs such an edge is fitted with, in multiples of the frame's (a far edge may be softer)
+STEP_ALONG_BLURS = np.array([1.0, 1.5, 2.2])
 # a band's top followed round the arch (_follow_edge): FOLLOW_CHUNK steps of FOLLOW_STEP_MM at a
 # time, each edge found within FOLLOW_WINDOW_MM of the line ahead and at least FOLLOW_MIN_SHARE as
 # strong as over the hub; the line ahead is the chord of the last FOLLOW_TANGENT_MM; a chunk that
@@ -324,7 +326,7 @@ def _band_lower_edge(grey, camera, top: LipEdge, lip_y: float, cladding_mm: floa
         return None
     points, normals = contour
     reach = 4.0 * blur_mm
-    blurs = blur_mm * np.array([1.0, 1.5, 2.2])
+    blurs = blur_mm * STEP_ALONG_BLURS
     offsets = np.arange(-cladding_mm - tol - reach, -cladding_mm + tol + reach, STEP_MM)
     top_offsets = np.arange(-FOLLOW_WINDOW_MM - reach, FOLLOW_WINDOW_MM + reach, STEP_MM)
     x_hub = float(top.point_world[0])
@@ -504,7 +506,7 @@ def _step_along(offsets, profiles, sides, shift_mm: float, tol: float, blur_mm: 
     whether there is one is all that is asked, and the bootstrap (most of the cost) is skipped
     (the standard error then None)."""
     mean = profiles.mean(axis=0)
-    blurs = blur_mm * np.array([1.0, 1.5, 2.2])
+    blurs = blur_mm * STEP_ALONG_BLURS
     starts = np.arange(shift_mm - tol, shift_mm + tol, 0.05)
     fit = _step_fit(offsets, mean, starts, blurs)
     if fit is None:
