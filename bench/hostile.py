@@ -49,16 +49,18 @@ def _png_chunk(kind: bytes, data: bytes) -> bytes:
     return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
 
 
-def png_of(rows, width: int, colour_type: int) -> bytes:
-    """A PNG of 8-bit samples from raw rows (filter byte 0 added); rows may be a generator."""
+def png_of(rows, width: int, colour_type: int, bit_depth: int = 8, chunks: tuple[tuple[bytes, bytes], ...] = (),
+           filtered: bool = False) -> bytes:
+    """A PNG from raw rows (filter byte 0 added, or with filtered each row's own first byte kept);
+    `chunks` (kind, data) go between the header and the image data; rows may be a generator."""
     z = zlib.compressobj(9)
     body, height = [], 0
     for row in rows:
-        body.append(z.compress(b"\0" + row))
+        body.append(z.compress(row if filtered else b"\0" + row))
         height += 1
-    ihdr = struct.pack(">IIBBBBB", width, height, 8, colour_type, 0, 0, 0)
-    return (b"\x89PNG\r\n\x1a\n" + _png_chunk(b"IHDR", ihdr) + _png_chunk(b"IDAT", b"".join(body) + z.flush())
-            + _png_chunk(b"IEND", b""))
+    ihdr = struct.pack(">IIBBBBB", width, height, bit_depth, colour_type, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + _png_chunk(b"IHDR", ihdr) + b"".join(_png_chunk(k, d) for k, d in chunks)
+            + _png_chunk(b"IDAT", b"".join(body) + z.flush()) + _png_chunk(b"IEND", b""))
 
 
 def png_zeros(width: int, height: int, colour: bool) -> bytes:

@@ -10,7 +10,7 @@ import time
 import pytest
 
 from backend.exports import ExportRow, content_disposition, to_csv, to_dfq
-from bench.hostile import THROTTLED_USER, throttle_cases
+from bench.hostile import THROTTLED_USER, png_of, throttle_cases
 from tests.service_support import bearer, car_form
 
 
@@ -305,21 +305,6 @@ def test_the_sqlite_database_is_readable_by_its_owner_only(tmp_path):
         assert os.stat(tmp_path / name).st_mode & 0o077 == 0, name
 
 
-def _png(width: int, height: int, colour_type: int, bit_depth: int, rows: bytes, *extra: tuple[bytes, bytes],
-         interlace: int = 0) -> bytes:
-    """A PNG written chunk by chunk, so that a test can make one libpng refuses (extra: chunks
-    before IDAT; rows: the filtered rows, filter byte first)."""
-    import struct
-    import zlib
-
-    def chunk(kind: bytes, body: bytes) -> bytes:
-        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
-
-    header = struct.pack(">IIBBBBB", width, height, bit_depth, colour_type, 0, 0, interlace)
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + b"".join(chunk(k, b) for k, b in extra)
-            + chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
-
-
 def _png_cases() -> dict[str, tuple[bytes, bool]]:
     """name -> (file, whether decode_image must take it)."""
     import cv2
@@ -328,24 +313,23 @@ def _png_cases() -> dict[str, tuple[bytes, bool]]:
     grey = (np.arange(48 * 64, dtype=np.uint8).reshape(48, 64) * 7)
     colour = np.dstack([grey, grey[::-1], 255 - grey])
     palette = (b"PLTE", bytes(range(48)))  # 16 colours
-    index_rows = b"".join(b"\x00" + bytes([(x + y) % 16 for x in range(64)]) for y in range(48))
-    bad_filter = bytearray(index_rows)
-    bad_filter[30 * 65] = 7  # row 30's filter type
-    bit_rows = b"".join(b"\x00" + bytes([0b10110010] * 8) for _ in range(48))
+    index_rows = [bytes([(x + y) % 16 for x in range(64)]) for y in range(48)]
+    bad_filter = [bytes([7 if y == 30 else 0]) + row for y, row in enumerate(index_rows)]  # row 30's filter type
+    bit_rows = [bytes([0b10110010] * 8)] * 48
     cut = cv2.imencode(".png", grey)[1].tobytes()
     return {
         "grey": (cv2.imencode(".png", grey)[1].tobytes(), True),
         "colour": (cv2.imencode(".png", colour)[1].tobytes(), True),
         "colour_alpha": (cv2.imencode(".png", np.dstack([colour, grey]))[1].tobytes(), True),
-        "palette": (_png(64, 48, 3, 8, index_rows, palette), True),
-        "palette_transparent": (_png(64, 48, 3, 8, index_rows, palette, (b"tRNS", b"\x00\x80")), True),
-        "grey_1_bit": (_png(64, 48, 0, 1, bit_rows), True),
+        "palette": (png_of(index_rows, 64, 3, chunks=(palette,)), True),
+        "palette_transparent": (png_of(index_rows, 64, 3, chunks=(palette, (b"tRNS", b"\x00\x80"))), True),
+        "grey_1_bit": (png_of(bit_rows, 64, 0, bit_depth=1), True),
         "jpeg_grey": (cv2.imencode(".jpg", grey)[1].tobytes(), True),
         "jpeg_colour": (cv2.imencode(".jpg", colour)[1].tobytes(), True),
         "grey_16_bit": (cv2.imencode(".png", grey.astype(np.uint16) * 257)[1].tobytes(), False),
-        "bad_filter_type": (_png(64, 48, 3, 8, bytes(bad_filter), palette), False),
-        "palette_without_plte": (_png(64, 48, 3, 8, index_rows), False),
-        "bad_bit_depth": (_png(64, 48, 2, 4, bit_rows), False),
+        "bad_filter_type": (png_of(bad_filter, 64, 3, chunks=(palette,), filtered=True), False),
+        "palette_without_plte": (png_of(index_rows, 64, 3), False),
+        "bad_bit_depth": (png_of(bit_rows, 64, 2, bit_depth=4), False),
         "cut_with_iend": (cut[:len(cut) // 2] + cut[-12:], False),
     }
 
